@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.18)
+project(spheremesh VERSION 0.1.0 LANGUAGES CXX)
+
+# Sphere-meshes (Thiery, Guy, Boubekeur 2013): native engine, CLI, Python module and Blender add-on.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SPHEREMESH_BUILD_TESTS "Build the GoogleTest suite and register the CTest tests" ON)
+option(SPHEREMESH_BUILD_PYTHON "Build the pybind11 module and the Blender add-on" ON)
+option(SPHEREMESH_BUILD_BENCHMARKS "Build the benchmark programs (not tests)" ON)
+option(SPHEREMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(SPHEREMESH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Real meshes for tests and benchmarks (DATA.md), cached outside the source tree.
+set(SPHEREMESH_MESH_DIR "$ENV{HOME}/.cache/spheremesh/meshes" CACHE PATH "Cache of the real test meshes")
+
+add_subdirectory(native)
+
+if(SPHEREMESH_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()
+
+if(SPHEREMESH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+if(SPHEREMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

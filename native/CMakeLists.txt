@@ -1,0 +1,14 @@
+# The core library: no Python, no Blender. Every file in src/ belongs to it.
+file(GLOB SPHEREMESH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(spheremesh_core STATIC ${SPHEREMESH_CORE_SOURCES})
+target_include_directories(spheremesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(spheremesh_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json)
+target_compile_definitions(spheremesh_core PRIVATE _USE_MATH_DEFINES)
+target_compile_options(spheremesh_core PRIVATE -Wall -Wextra)
+
+# The command-line tool, written to build/spheremesh as CONTRACT.md fixes.
+file(GLOB SPHEREMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(spheremesh ${SPHEREMESH_CLI_SOURCES})
+target_link_libraries(spheremesh PRIVATE spheremesh_core OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json)
+target_compile_options(spheremesh PRIVATE -Wall -Wextra)
+set_target_properties(spheremesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

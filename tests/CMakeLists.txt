@@ -1,0 +1,19 @@
+# Every test registers itself: the C++ files in native/ are globbed into one GoogleTest binary,
+# the Python files in addon/ run in headless Blender, the CLI scripts in cli/ run as they are.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SPHEREMESH_NATIVE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/native/*.cpp)
+add_executable(spheremesh_tests ${SPHEREMESH_NATIVE_TESTS})
+target_link_libraries(spheremesh_tests PRIVATE spheremesh_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(spheremesh_tests PRIVATE
+  SPHEREMESH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SPHEREMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Real meshes are fetched by tools/fetch_meshes.py into a cache outside the tree; tests that
+# need them skip with a message when the cache is absent (the fixture below fills it first).
+gtest_discover_tests(spheremesh_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED real_meshes ENVIRONMENT "SPHEREMESH_MESH_DIR=${SPHEREMESH_MESH_DIR}")
+
+add_test(NAME fetch_real_meshes
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fetch_meshes.py --dir ${SPHEREMESH_MESH_DIR})
+set_tests_properties(fetch_real_meshes PROPERTIES FIXTURES_SETUP real_meshes)

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Fetch the real test meshes of DATA.md into a cache outside the source tree.
+
+The meshes come from Debian's libcgal-demo package (CC0 data), downloaded with `apt-get
+download` (no installation), and are checked against the SHA-256 sums below. Meshes already in
+the cache with the right sum are left alone, so a second run costs nothing.
+
+    tools/fetch_meshes.py [--dir DIR]     (default ~/.cache/spheremesh/meshes)
+"""
+import argparse
+import hashlib
+import pathlib
+import subprocess
+import sys
+import tarfile
+import tempfile
+
+PACKAGE = "libcgal-demo"
+ARCHIVE_IN_PACKAGE = "usr/share/doc/libcgal-dev/data.tar.gz"
+MESHES = {
+    "elephant.off": "be4e1ea68f5f840a3d2ada69d828222e76a57d9e25b21e19a9deacd3f2328e02",
+    "refined_elephant.off": "a170eed4ef33ef412a72b824d791f69ea59ee5f5a7c12dc1ae9077b6eb030650",
+    "camel.off": "9ac960a9fee27e6fcc6baaa2340260834625084ee20f4a97194212404e650a22",
+    "elk.off": "7f1229fd3de0b4fc0884bbbfbd056a57ff0cb0f7afd71b5168a84209cc585abb",
+    "hand.off": "cfcf1562726167ca704a091a8651bfd1d72f6eb96b4b2819321f0520721b35c7",
+    "bunny00.off": "ab651cb04955c161efaeb079035a1e5e1f0e0d1f816a2df67beaea68f393ff2b",
+    "fandisk.off": "edffb263f037b023757259befd5532fccb48bdc3c35a1da2e11e235a647bd050",
+    "cow.off": "1c5a25c3047fc6b14dd0c962d3562b1796671422ab4634f9d46f9f23814cd54a",
+    "eight.off": "58fa129fbd64d519034b12c73ecb463ae55832710aa34fddd0504debd044f71d",
+    "elephant-with-holes.off": "0262a20c433534623af10f2b8b3aeb9067792486195cac47738bc6abea0cb8d0",
+}
+
+
+def sha256(path):
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def missing(cache):
+    return [name for name, digest in MESHES.items()
+            if not (cache / name).is_file() or sha256(cache / name) != digest]
+
+
+def download_package(workdir):
+    # apt's sandbox user must be able to write the folder it downloads into.
+    workdir.chmod(0o777)
+    subprocess.run(["apt-get", "download", "-q", PACKAGE], cwd=workdir, check=True,
+                   stdout=subprocess.DEVNULL)
+    debs = sorted(workdir.glob(PACKAGE + "_*.deb"))
+    if not debs:
+        raise RuntimeError(f"apt-get download {PACKAGE} produced no .deb")
+    return debs[-1]
+
+
+def extract(deb, workdir, names, cache):
+    unpacked = workdir / "unpacked"
+    subprocess.run(["dpkg-deb", "-x", str(deb), str(unpacked)], check=True)
+    with tarfile.open(unpacked / ARCHIVE_IN_PACKAGE) as archive:
+        for name in names:
+            member = archive.getmember("data/meshes/" + name)
+            data = archive.extractfile(member).read()
+            if hashlib.sha256(data).hexdigest() != MESHES[name]:
+                raise RuntimeError(f"{name}: SHA-256 mismatch in {deb.name}")
+            (cache / name).write_bytes(data)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dir", default=str(pathlib.Path.home() / ".cache/spheremesh/meshes"))
+    cache = pathlib.Path(parser.parse_args().dir)
+    cache.mkdir(parents=True, exist_ok=True)
+    names = missing(cache)
+    if not names:
+        print(f"all {len(MESHES)} meshes present in {cache}")
+        return 0
+    with tempfile.TemporaryDirectory() as tmp:
+        workdir = pathlib.Path(tmp)
+        extract(download_package(workdir), workdir, names, cache)
+    print(f"fetched {len(names)} meshes into {cache}")
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except (subprocess.CalledProcessError, RuntimeError, KeyError, OSError) as error:
+        print(f"fetch_meshes: {error}", file=sys.stderr)
+        sys.exit(1)
