@@ -1,6 +1,7 @@
 #pragma once
 // The record of a whole decimation (paper §5): a binary forest whose leaves are the input
 // vertices and whose internal nodes are the spheres made by collapses, in collapse order.
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,6 +60,6 @@ SphereMeshLevel extract_level(const CollapseHierarchy& hierarchy, int sphere_cou
 /// vertex_sphere (3 distinct spheres: triangle, 2: wire edge unless in a triangle, 1: nothing).
 /// Triangles met twice (either orientation) are kept once.
 void induce_complex(const Triangles& mesh_triangles, const std::vector<int>& vertex_sphere,
-                    int sphere_count, Edges& wire_edges, Triangles& triangles);
+                    Edges& wire_edges, Triangles& triangles);
 
 }  // namespace spheremesh

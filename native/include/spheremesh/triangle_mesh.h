@@ -2,6 +2,7 @@
 // The plain-array mesh every part of the library speaks: #V by 3 positions, #F by 3 corner
 // indices (0-based), row-major so that numpy arrays map onto them without copies.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace spheremesh {
 

@@ -1,0 +1,73 @@
+// spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [-o OUT.json] [--stats]
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "command_line.h"
+#include "commands.h"
+#include "spheremesh/approximation.h"
+#include "spheremesh/errors.h"
+#include "spheremesh/mesh_io.h"
+#include "spheremesh/sphere_mesh_json.h"
+
+namespace {
+
+const char kUsage[] =
+    "spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [-o OUT.json] [--stats]\n"
+    "  Approximates the mesh INPUT (OFF, OBJ, PLY, STL) by a sphere-mesh of N spheres and writes\n"
+    "  it as JSON (to stdout without -o, or with -o -).\n"
+    "  --sigma S     importance of curvature, default 1 (0: plain area weights)\n"
+    "  --enrich EPS  neighbourhood enrichment distance as a fraction of the bounding-box\n"
+    "                diagonal, default 0 (off); e.g. 0.02 lets thin shells become sheets\n"
+    "  --stats       print counts, mesh repairs and timings on stderr";
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int run_approximate(int argc, char** argv) {
+  return run_reporting_errors(kUsage, [&] {
+    const CommandLine args(argc, argv, {"--spheres", "--sigma", "--enrich", "-o"}, {"--stats", "--help"});
+    if (args.has("--help")) {
+      std::cout << kUsage << '\n';
+      return 0;
+    }
+    args.require_positional(1, "one INPUT mesh");
+    if (!args.has("--spheres")) throw UsageError("--spheres N is required");
+    const std::string input_path = args.positional()[0];
+    spheremesh::DecimationOptions options;
+    options.sigma = args.number("--sigma", 1.0);
+    options.enrichment = args.number("--enrich", 0.0);
+    const int spheres = args.integer("--spheres", 0);
+
+    const auto start = std::chrono::steady_clock::now();
+    const spheremesh::TriangleMesh mesh = spheremesh::read_mesh(input_path);
+    const double read_ms = milliseconds_since(start);
+    spheremesh::Approximation result;
+    try {
+      result = spheremesh::approximate(mesh, spheres, options);
+    } catch (const spheremesh::InputError& error) {
+      throw spheremesh::InputError(input_path + ": " + error.what());
+    }
+    const double total_ms = milliseconds_since(start);
+    const auto& sm = result.level.sphere_mesh;
+
+    std::ostringstream extra;
+    extra << "\"parameters\": {\"spheres\": " << spheres << ", \"sigma\": " << options.sigma
+          << ", \"enrich\": " << options.enrichment << "}";
+    write_text_output(args.text("-o", "-"), spheremesh::sphere_mesh_to_json(sm, extra.str()));
+    if (args.has("--stats")) {
+      std::cerr << input_path << ": " << mesh.vertices.rows() << " vertices, "
+                << mesh.triangles.rows() << " triangles\n"
+                << result.prepared.report.summary() << "sphere-mesh: " << sm.spheres.rows()
+                << " spheres, " << sm.edges.rows() << " wire edges, " << sm.triangles.rows()
+                << " triangles\nhierarchy: " << result.hierarchy.collapse_count()
+                << " collapses, levels " << result.hierarchy.min_spheres() << ".."
+                << result.hierarchy.leaf_count << " spheres\ntime: read " << read_ms
+                << " ms, total " << total_ms << " ms\n";
+    }
+    return 0;
+  });
+}

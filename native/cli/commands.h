@@ -1,0 +1,4 @@
+#pragma once
+// The subcommands of `spheremesh`; each takes the arguments after its name and returns the
+// process exit code (0 success, 1 bad input, 2 bad usage).
+int run_approximate(int argc, char** argv);

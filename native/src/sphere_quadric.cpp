@@ -1,0 +1,46 @@
+#include "spheremesh/sphere_quadric.h"
+
+#include <cmath>
+
+namespace spheremesh {
+
+SphereQuadric SphereQuadric::from_plane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
+                                        double weight) {
+  const Eigen::Vector4d nb(normal.x(), normal.y(), normal.z(), 1.0);
+  const double np = normal.dot(point);
+  SphereQuadric q;
+  int k = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j) q.a[k++] = 2.0 * weight * nb[i] * nb[j];
+  for (int i = 0; i < 4; ++i) q.b[i] = 2.0 * weight * np * nb[i];
+  q.c = weight * np * np;
+  return q;
+}
+
+SphereQuadric SphereQuadric::from_point(const Eigen::Vector3d& point, double weight) {
+  // weight * |q - p|^2 = 1/2 q^T (2 weight I) q - (2 weight p)^T q + weight |p|^2.
+  SphereQuadric q;
+  q.a[0] = q.a[4] = q.a[7] = 2.0 * weight;
+  for (int i = 0; i < 3; ++i) q.b[i] = 2.0 * weight * point[i];
+  q.c = weight * point.squaredNorm();
+  return q;
+}
+
+Eigen::Matrix4d SphereQuadric::matrix() const {
+  Eigen::Matrix4d m;
+  int k = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j) m(i, j) = m(j, i) = a[k++];
+  return m;
+}
+
+double SphereQuadric::evaluate(const Eigen::Vector4d& s) const {
+  return 0.5 * s.dot(matrix() * s) - vector().dot(s) + c;
+}
+
+double SphereQuadric::clamped_cost(const Eigen::Vector4d& sphere) const {
+  const double cost = evaluate(sphere);
+  return cost > 0.0 ? cost : 0.0;  // also maps NaN to 0 rather than poisoning a queue
+}
+
+}  // namespace spheremesh
