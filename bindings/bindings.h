@@ -1,5 +1,29 @@
 #pragma once
-// Each binding file adds one area of the library to the module; module.cpp calls them in order.
+// Shared by the binding files: each adds one area of the library to the module; module.cpp
+// calls them in order. Conversions only: nothing numerical lives here.
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "spheremesh/collapse_hierarchy.h"
+#include "spheremesh/triangle_mesh.h"
+
+/// What Python holds as `Hierarchy`: the record plus the map from the caller's vertices to the
+/// prepared ones (the engine welds duplicates and drops unreferenced vertices).
+struct PythonHierarchy {
+  spheremesh::CollapseHierarchy hierarchy;
+  std::vector<int> prepared_vertex;  // per caller vertex: prepared vertex or -1
+  std::string report;                // what mesh preparation found
+};
+
+using DoubleArray = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;
+using IntArray = pybind11::array_t<int, pybind11::array::c_style | pybind11::array::forcecast>;
+
+/// Views a numpy array as #rows x `columns` without copying (after at most one dtype
+/// conversion); raises ValueError naming `what` and the shape found otherwise.
+spheremesh::Vertices vertices_from_array(const DoubleArray& array, const char* what);
+spheremesh::Triangles triangles_from_array(const IntArray& array, const char* what);
 
 void bind_approximation(pybind11::module_& module);

@@ -1,0 +1,118 @@
+// Prints, per mesh: triangles, initialisation ms, whole-hierarchy ms, peak heap memory, and,
+// in the same process on the same mesh, meshoptimizer's meshopt_simplify to 100 triangles
+// with the ratio between the two (issue 2's speed goal: ratio <= 4 on refined_elephant.off).
+//
+//   decimation_benchmark [MESH_DIR] [--repeat N]     (MESH_DIR default ~/.cache/spheremesh/meshes)
+#include <malloc.h>
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "spheremesh/decimation.h"
+#include "spheremesh/mesh_io.h"
+#include "spheremesh/mesh_preparation.h"
+#include "spheremesh/vertex_quadrics.h"
+
+// Heap accounting through the global allocator: current and peak bytes in use.
+namespace {
+std::atomic<size_t> heap_in_use{0};
+std::atomic<size_t> heap_peak{0};
+void* counted_allocation(size_t size) {
+  void* p = std::malloc(size ? size : 1);
+  if (!p) throw std::bad_alloc();
+  const size_t now = heap_in_use += malloc_usable_size(p);
+  size_t peak = heap_peak.load();
+  while (now > peak && !heap_peak.compare_exchange_weak(peak, now)) {}
+  return p;
+}
+void counted_release(void* p) {
+  if (!p) return;
+  heap_in_use -= malloc_usable_size(p);
+  std::free(p);
+}
+}  // namespace
+void* operator new(size_t size) { return counted_allocation(size); }
+void* operator new[](size_t size) { return counted_allocation(size); }
+void operator delete(void* p) noexcept { counted_release(p); }
+void operator delete[](void* p) noexcept { counted_release(p); }
+void operator delete(void* p, size_t) noexcept { counted_release(p); }
+void operator delete[](void* p, size_t) noexcept { counted_release(p); }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+template <typename F>
+double best_of(int repeat, F&& f) {
+  double best = 1e300;
+  for (int i = 0; i < repeat; ++i) {
+    const auto start = Clock::now();
+    f();
+    best = std::min(best, ms_since(start));
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir = std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/spheremesh/meshes";
+  int repeat = 3;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else dir = arg;
+  }
+  const char* names[] = {"refined_elephant.off", "bunny00.off", "camel.off", "fandisk.off",
+                         "cow.off", "elephant.off", "elk.off", "hand.off"};
+  std::printf("%-22s %9s %9s %12s %11s %10s %12s %8s\n", "mesh", "triangles", "init_ms",
+              "hierarchy_ms", "peak_MiB", "B/triangle", "meshopt_ms", "ratio");
+  for (const char* name : names) {
+    const std::string path = dir + "/" + name;
+    if (!std::filesystem::exists(path)) {
+      std::printf("%-22s missing (run tools/fetch_meshes.py)\n", name);
+      continue;
+    }
+    const spheremesh::PreparedMesh prepared = spheremesh::prepare_mesh(spheremesh::read_mesh(path));
+    const spheremesh::TriangleMesh& mesh = prepared.mesh;
+    const spheremesh::DecimationOptions options;
+
+    const double init_ms = best_of(repeat, [&] {
+      const Eigen::VectorXd importance = spheremesh::importance_kernel(mesh, options.sigma);
+      const auto quadrics = spheremesh::vertex_quadrics(mesh, importance, options.point_pull);
+      const auto widths = spheremesh::vertex_widths(mesh);
+    });
+    size_t peak_bytes = 0;
+    const double hierarchy_ms = best_of(repeat, [&] {
+      const size_t base = heap_in_use.load();
+      heap_peak = base;
+      const spheremesh::CollapseHierarchy h = spheremesh::build_hierarchy(mesh, options);
+      peak_bytes = heap_peak.load() - base;
+    });
+
+    std::vector<float> positions(mesh.vertices.size());
+    for (Eigen::Index i = 0; i < mesh.vertices.size(); ++i) positions[i] = static_cast<float>(mesh.vertices.data()[i]);
+    std::vector<unsigned int> indices(mesh.triangles.data(), mesh.triangles.data() + mesh.triangles.size());
+    std::vector<unsigned int> simplified(indices.size());
+    const double meshopt_ms = best_of(repeat, [&] {
+      meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
+                       mesh.vertices.rows(), 3 * sizeof(float), 300, 1.0f, 0, nullptr);
+    });
+    const double triangles = static_cast<double>(mesh.triangles.rows());
+    std::printf("%-22s %9lld %9.1f %12.1f %11.1f %10.0f %12.1f %8.2f\n", name,
+                static_cast<long long>(mesh.triangles.rows()), init_ms, hierarchy_ms,
+                peak_bytes / 1048576.0, peak_bytes / triangles, meshopt_ms, hierarchy_ms / meshopt_ms);
+  }
+  return 0;
+}

@@ -1,0 +1,166 @@
+// Binds mesh preparation, the decimation and its hierarchy: `Hierarchy`, `Level`, `Progress`.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <sstream>
+
+#include "bindings.h"
+#include "spheremesh/decimation.h"
+#include "spheremesh/errors.h"
+#include "spheremesh/hierarchy_file.h"
+#include "spheremesh/mesh_preparation.h"
+
+namespace py = pybind11;
+using namespace spheremesh;
+
+namespace {
+
+std::string shape_of(const py::array& array) {
+  std::ostringstream out;
+  out << "(";
+  for (py::ssize_t d = 0; d < array.ndim(); ++d) out << (d ? ", " : "") << array.shape(d);
+  out << (array.ndim() == 1 ? ",)" : ")");
+  return out.str();
+}
+
+template <typename Matrix, typename Array>
+Matrix rows_from_array(const Array& array, const char* what, int columns) {
+  if (array.ndim() != 2 || array.shape(1) != columns) {
+    throw py::value_error(std::string(what) + " must be an (n, " + std::to_string(columns) +
+                          ") array, got shape " + shape_of(array));
+  }
+  return Eigen::Map<const Matrix>(array.data(), array.shape(0), columns);
+}
+
+/// Progress shared with another Python thread: the worker writes, the UI polls and cancels.
+struct Progress {
+  std::atomic<double> fraction{0.0};
+  std::atomic<bool> cancelled{false};
+};
+
+struct PythonLevel {
+  SphereMeshLevel level;
+  Eigen::VectorXi vertex_sphere;  // per caller vertex, -1 for vertices the engine dropped
+};
+
+ProgressCallback progress_callback(const py::object& progress) {
+  if (progress.is_none()) return {};
+  if (py::isinstance<Progress>(progress)) {
+    Progress* shared = progress.cast<Progress*>();
+    return [shared](double fraction) {
+      shared->fraction = fraction;
+      return !shared->cancelled.load();
+    };
+  }
+  if (!PyCallable_Check(progress.ptr())) {
+    throw py::type_error("progress must be None, a Progress or a callable f(fraction) -> bool");
+  }
+  return [progress](double fraction) {
+    py::gil_scoped_acquire gil;
+    const py::object answer = progress(fraction);
+    return answer.is_none() || answer.cast<bool>();
+  };
+}
+
+PythonHierarchy build(const DoubleArray& vertices, const IntArray& triangles, double sigma,
+                      double enrichment, double point_pull, bool prevent_flips,
+                      const py::object& progress) {
+  TriangleMesh mesh{vertices_from_array(vertices, "vertices"), triangles_from_array(triangles, "triangles")};
+  DecimationOptions options;
+  options.sigma = sigma;
+  options.enrichment = enrichment;
+  options.point_pull = point_pull;
+  options.prevent_flips = prevent_flips;
+  const ProgressCallback callback = progress_callback(progress);
+  PythonHierarchy result;
+  py::gil_scoped_release release;
+  PreparedMesh prepared = prepare_mesh(mesh);
+  result.hierarchy = build_hierarchy(prepared.mesh, options, callback);
+  result.prepared_vertex = std::move(prepared.prepared_vertex);
+  result.report = prepared.report.summary();
+  return result;
+}
+
+PythonLevel level_of(const PythonHierarchy& h, int sphere_count) {
+  PythonLevel result;
+  {
+    py::gil_scoped_release release;
+    result.level = extract_level(h.hierarchy, sphere_count);
+  }
+  result.vertex_sphere.resize(static_cast<Eigen::Index>(h.prepared_vertex.size()));
+  for (size_t i = 0; i < h.prepared_vertex.size(); ++i) {
+    const int p = h.prepared_vertex[i];
+    result.vertex_sphere[i] = p < 0 ? -1 : result.level.vertex_sphere[p];
+  }
+  return result;
+}
+
+}  // namespace
+
+spheremesh::Vertices vertices_from_array(const DoubleArray& array, const char* what) {
+  return rows_from_array<Vertices>(array, what, 3);
+}
+
+spheremesh::Triangles triangles_from_array(const IntArray& array, const char* what) {
+  return rows_from_array<Triangles>(array, what, 3);
+}
+
+void bind_approximation(py::module_& m) {
+  static py::exception<Cancelled> cancelled(m, "Cancelled", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const Cancelled& e) {
+      PyErr_SetString(cancelled.ptr(), e.what());
+    }
+  });
+
+  py::class_<Progress>(m, "Progress", "Progress of a build, shared with another thread.")
+      .def(py::init<>())
+      .def_property_readonly("fraction", [](const Progress& p) { return p.fraction.load(); })
+      .def_property_readonly("cancelled", [](const Progress& p) { return p.cancelled.load(); })
+      .def("cancel", [](Progress& p) { p.cancelled = true; }, "Ask the build to stop (it raises Cancelled).");
+
+  py::class_<PythonLevel>(m, "Level", "A sphere-mesh level of a hierarchy.")
+      .def_property_readonly("spheres", [](const PythonLevel& l) { return l.level.sphere_mesh.spheres; })
+      .def_property_readonly("edges", [](const PythonLevel& l) { return l.level.sphere_mesh.edges; })
+      .def_property_readonly("triangles", [](const PythonLevel& l) { return l.level.sphere_mesh.triangles; })
+      .def_property_readonly("vertex_sphere", [](const PythonLevel& l) { return l.vertex_sphere; })
+      .def_property_readonly("prepared_vertex_sphere", [](const PythonLevel& l) {
+        return Eigen::Map<const Eigen::VectorXi>(l.level.vertex_sphere.data(), l.level.vertex_sphere.size()).eval();
+      })
+      .def_property_readonly("sphere_node", [](const PythonLevel& l) {
+        return Eigen::Map<const Eigen::VectorXi>(l.level.sphere_node.data(), l.level.sphere_node.size()).eval();
+      });
+
+  py::class_<PythonHierarchy>(m, "Hierarchy", "The whole collapse hierarchy of a mesh.")
+      .def(py::init(&build), py::arg("vertices"), py::arg("triangles"), py::arg("sigma") = 1.0,
+           py::arg("enrichment") = 0.0, py::arg("point_pull") = DecimationOptions().point_pull,
+           py::arg("prevent_flips") = true, py::arg("progress") = py::none())
+      .def_property_readonly("min_spheres", [](const PythonHierarchy& h) { return h.hierarchy.min_spheres(); })
+      .def_property_readonly("max_spheres", [](const PythonHierarchy& h) { return h.hierarchy.leaf_count; })
+      .def_property_readonly("report", [](const PythonHierarchy& h) { return h.report; })
+      .def_property_readonly("sigma", [](const PythonHierarchy& h) { return h.hierarchy.options.sigma; })
+      .def_property_readonly("enrichment", [](const PythonHierarchy& h) { return h.hierarchy.options.enrichment; })
+      .def_property_readonly("prepared_vertices", [](const PythonHierarchy& h) { return h.hierarchy.mesh.vertices; })
+      .def_property_readonly("prepared_triangles", [](const PythonHierarchy& h) { return h.hierarchy.mesh.triangles; })
+      .def_property_readonly("prepared_vertex", [](const PythonHierarchy& h) {
+        return Eigen::Map<const Eigen::VectorXi>(h.prepared_vertex.data(), h.prepared_vertex.size()).eval();
+      })
+      .def_property_readonly("collapse_cost", [](const PythonHierarchy& h) {
+        return Eigen::Map<const Eigen::VectorXd>(h.hierarchy.collapse_cost.data(), h.hierarchy.collapse_cost.size()).eval();
+      })
+      .def("level", &level_of, py::arg("spheres"))
+      .def("to_bytes", [](const PythonHierarchy& h) {
+        return py::bytes(serialize_hierarchy(h.hierarchy, h.prepared_vertex));
+      })
+      .def_static("from_bytes", [](const py::bytes& data) {
+        PythonHierarchy h;
+        h.hierarchy = deserialize_hierarchy(std::string(data), h.prepared_vertex);
+        return h;
+      }, py::arg("data"));
+}
