@@ -1,0 +1,317 @@
+#include "spheremesh/skinning_weights.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Geometry>
+
+#include "spheremesh/errors.h"
+
+namespace spheremesh {
+
+// CHOLMOD's supernodal factorisation: measured against Eigen's SimplicialLDLT in
+// benchmarks/skinning_benchmark.cpp (docs/skinning.md has the figures).
+struct SkinningSolver::Factorization {
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> solver;
+};
+
+namespace {
+
+// Columns solved together: CHOLMOD's supernodal solve runs a block of right-hand sides through
+// dense kernels, while a block keeps the #V x block buffers small.
+constexpr int kSolveBlock = 32;
+
+// Primitives incident to each sphere, as offsets + data (CSR): wire edges and triangles only.
+struct SphereIncidence {
+  std::vector<int> offsets;     // #S + 1
+  std::vector<int> primitives;  // control primitive ids
+};
+
+SphereIncidence sphere_incidence(const SphereMesh& sphere_mesh) {
+  const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
+  const int edge_count = static_cast<int>(sphere_mesh.edges.rows());
+  const int first_edge = sphere_count;
+  const int first_triangle = sphere_count + edge_count;
+  SphereIncidence incidence;
+  incidence.offsets.assign(sphere_count + 1, 0);
+  auto for_each_corner = [&](auto&& visit) {
+    for (int e = 0; e < edge_count; ++e)
+      for (int c = 0; c < 2; ++c) visit(sphere_mesh.edges(e, c), first_edge + e);
+    for (int t = 0; t < sphere_mesh.triangles.rows(); ++t)
+      for (int c = 0; c < 3; ++c) visit(sphere_mesh.triangles(t, c), first_triangle + t);
+  };
+  for_each_corner([&](int sphere, int) { ++incidence.offsets[sphere + 1]; });
+  for (int s = 0; s < sphere_count; ++s) incidence.offsets[s + 1] += incidence.offsets[s];
+  incidence.primitives.resize(incidence.offsets.back());
+  std::vector<int> fill(incidence.offsets.begin(), incidence.offsets.end() - 1);
+  for_each_corner([&](int sphere, int primitive) { incidence.primitives[fill[sphere]++] = primitive; });
+  return incidence;
+}
+
+void check_level(const SphereMeshLevel& level, Eigen::Index vertex_count) {
+  if (static_cast<Eigen::Index>(level.vertex_sphere.size()) != vertex_count) {
+    throw InputError("skinning: the level assigns " + std::to_string(level.vertex_sphere.size()) +
+                     " vertices but the mesh has " + std::to_string(vertex_count));
+  }
+  const int sphere_count = static_cast<int>(level.sphere_mesh.spheres.rows());
+  for (int s : level.vertex_sphere) {
+    if (s < 0 || s >= sphere_count)
+      throw InputError("skinning: a vertex's sphere index " + std::to_string(s) +
+                       " is outside the level's " + std::to_string(sphere_count) + " spheres");
+  }
+  const auto check_indices = [&](const auto& simplices, const char* what) {
+    if (simplices.size() > 0 && (simplices.minCoeff() < 0 || simplices.maxCoeff() >= sphere_count))
+      throw InputError(std::string("skinning: a level ") + what + " indexes a missing sphere");
+  };
+  check_indices(level.sphere_mesh.edges, "edge");
+  check_indices(level.sphere_mesh.triangles, "triangle");
+}
+
+// Until the exact distances of sphere_mesh_distance.h land: distance to the primitive's centre
+// skeleton (point, segment, triangle) minus the radius interpolated at the closest point. Exact
+// for spheres; for cones and slabs it only ranks primitives, which is all the assignment needs.
+double distance_to_sphere(const Eigen::Vector3d& x, const Eigen::Vector4d& s) {
+  return (x - s.head<3>()).norm() - s[3];
+}
+
+double distance_to_round_cone(const Eigen::Vector3d& x, const Eigen::Vector4d& a,
+                              const Eigen::Vector4d& b) {
+  const Eigen::Vector4d d = b - a;
+  const double length2 = d.head<3>().squaredNorm();
+  const double t = length2 > 0 ? std::clamp((x - a.head<3>()).dot(d.head<3>()) / length2, 0.0, 1.0) : 0.0;
+  return distance_to_sphere(x, a + t * d);
+}
+
+// Closest point of triangle (a, b, c) to x as barycentric weights (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+Eigen::Vector3d closest_barycentric(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ax = x - a;
+  const double d1 = ab.dot(ax), d2 = ac.dot(ax);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Eigen::Vector3d bx = x - b;
+  const double d3 = ab.dot(bx), d4 = ac.dot(bx);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Eigen::Vector3d cx = x - c;
+  const double d5 = ab.dot(cx), d6 = ac.dot(cx);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) return {1, 0, 0};  // degenerate triangle: fall back to a corner
+  return {va / sum, vb / sum, vc / sum};
+}
+
+double distance_to_slab(const Eigen::Vector3d& x, const Eigen::Vector4d& a,
+                        const Eigen::Vector4d& b, const Eigen::Vector4d& c) {
+  const Eigen::Vector3d w = closest_barycentric(x, a.head<3>(), b.head<3>(), c.head<3>());
+  return distance_to_sphere(x, w[0] * a + w[1] * b + w[2] * c);
+}
+
+// Distance from x to control primitive j's geometry, negative inside.
+double primitive_distance(const SphereMesh& sphere_mesh, int primitive, const Eigen::Vector3d& x) {
+  const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
+  const int edge_count = static_cast<int>(sphere_mesh.edges.rows());
+  const auto sphere = [&](int s) -> Eigen::Vector4d { return sphere_mesh.spheres.row(s).transpose(); };
+  if (primitive < sphere_count) return distance_to_sphere(x, sphere(primitive));
+  if (primitive < sphere_count + edge_count) {
+    const auto edge = sphere_mesh.edges.row(primitive - sphere_count);
+    return distance_to_round_cone(x, sphere(edge[0]), sphere(edge[1]));
+  }
+  const auto triangle = sphere_mesh.triangles.row(primitive - sphere_count - edge_count);
+  return distance_to_slab(x, sphere(triangle[0]), sphere(triangle[1]), sphere(triangle[2]));
+}
+
+void check_solver_mesh(const TriangleMesh& mesh, double spread) {
+  validate_mesh(mesh);
+  if (mesh.triangles.rows() == 0) throw InputError("skinning: the mesh has no triangles");
+  if (!(std::isfinite(spread) && spread > 0))
+    throw InputError("skinning: spread must be finite and positive, got " + std::to_string(spread));
+}
+
+// Keeps each vertex's `k` largest weights, sorted, in row-major #V x k buffers.
+struct StrongestInfluences {
+  int k;
+  SkinningWeights kept;
+
+  StrongestInfluences(Eigen::Index vertex_count, int k_) : k(k_) {
+    kept.primitives.setConstant(vertex_count, k, -1);
+    kept.weights.setZero(vertex_count, k);
+  }
+  void offer(Eigen::Index vertex, int primitive, double weight) {
+    int* primitives = kept.primitives.row(vertex).data();
+    double* weights = kept.weights.row(vertex).data();
+    if (!(weight > weights[k - 1])) return;
+    int slot = k - 1;
+    for (; slot > 0 && weights[slot - 1] < weight; --slot) {
+      weights[slot] = weights[slot - 1];
+      primitives[slot] = primitives[slot - 1];
+    }
+    weights[slot] = weight;
+    primitives[slot] = primitive;
+  }
+  void renormalise() {
+    for (Eigen::Index i = 0; i < kept.weights.rows(); ++i) {
+      const double sum = kept.weights.row(i).sum();
+      kept.weights.row(i) /= sum;  // sum > 0: a vertex's full weights sum to 1
+    }
+  }
+};
+
+}  // namespace
+
+int control_primitive_count(const SphereMesh& sphere_mesh) {
+  return static_cast<int>(sphere_mesh.spheres.rows() + sphere_mesh.edges.rows() +
+                          sphere_mesh.triangles.rows());
+}
+
+std::vector<int> closest_control_primitives(const Vertices& vertices,
+                                            const SphereMeshLevel& level) {
+  check_level(level, vertices.rows());
+  const SphereMesh& sphere_mesh = level.sphere_mesh;
+  const SphereIncidence incidence = sphere_incidence(sphere_mesh);
+  const double tie = 1e-9 * bounding_box_diagonal(vertices);
+  std::vector<int> closest(vertices.rows());
+  for (Eigen::Index i = 0; i < vertices.rows(); ++i) {
+    const Eigen::Vector3d x = vertices.row(i).transpose();
+    const int sphere = level.vertex_sphere[i];
+    int best = sphere;
+    double best_distance = primitive_distance(sphere_mesh, sphere, x) - tie;
+    for (int a = incidence.offsets[sphere]; a < incidence.offsets[sphere + 1]; ++a) {
+      const int primitive = incidence.primitives[a];
+      const double distance = primitive_distance(sphere_mesh, primitive, x);
+      if (distance < best_distance) {
+        best = primitive;
+        best_distance = distance;
+      }
+    }
+    closest[i] = best;
+  }
+  return closest;
+}
+
+Eigen::SparseMatrix<double> cotangent_laplacian(const TriangleMesh& mesh) {
+  const Eigen::Index n = mesh.vertices.rows();
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(12 * mesh.triangles.rows());
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const auto corners = mesh.triangles.row(t);
+    for (int c = 0; c < 3; ++c) {
+      // The angle at corner c weighs the opposite edge (i, j).
+      const int o = corners[c], i = corners[(c + 1) % 3], j = corners[(c + 2) % 3];
+      const Eigen::Vector3d a = mesh.vertices.row(i) - mesh.vertices.row(o);
+      const Eigen::Vector3d b = mesh.vertices.row(j) - mesh.vertices.row(o);
+      const double sine = a.cross(b).norm();
+      // A sliver's cotangent is unbounded and carries no area: leave the triangle out.
+      if (!(sine > 1e-12 * a.norm() * b.norm())) continue;
+      const double half_cot = 0.5 * a.dot(b) / sine;
+      entries.emplace_back(i, j, -half_cot);
+      entries.emplace_back(j, i, -half_cot);
+      entries.emplace_back(i, i, half_cot);
+      entries.emplace_back(j, j, half_cot);
+    }
+  }
+  Eigen::SparseMatrix<double> laplacian(n, n);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  return laplacian;
+}
+
+Eigen::VectorXd lumped_mass(const TriangleMesh& mesh) {
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(mesh.vertices.rows());
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const auto c = mesh.triangles.row(t);
+    const Eigen::Vector3d a = mesh.vertices.row(c[1]) - mesh.vertices.row(c[0]);
+    const Eigen::Vector3d b = mesh.vertices.row(c[2]) - mesh.vertices.row(c[0]);
+    const double third_area = a.cross(b).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) mass[c[k]] += third_area;
+  }
+  // Floor relative to the mean so that isolated or zero-area vertices keep the system definite.
+  const double floor = 1e-8 * std::max(mass.mean(), std::numeric_limits<double>::min());
+  return mass.cwiseMax(floor);
+}
+
+SkinningSolver::SkinningSolver(const TriangleMesh& mesh, double spread)
+    : spread_(spread), factorization_(std::make_unique<Factorization>()) {
+  check_solver_mesh(mesh, spread);
+  const double diffusion_length = spread * std::max(bounding_box_diagonal(mesh.vertices),
+                                                    std::numeric_limits<double>::min());
+  const double lambda = 1.0 / (diffusion_length * diffusion_length);
+  mass_ = lambda * lumped_mass(mesh);
+  Eigen::SparseMatrix<double> system = cotangent_laplacian(mesh);
+  system.diagonal() += mass_;
+  factorization_->solver.compute(system);
+  if (factorization_->solver.info() != Eigen::Success)
+    throw InputError("skinning: the screened Laplacian could not be factored");
+}
+
+SkinningSolver::~SkinningSolver() = default;
+SkinningSolver::SkinningSolver(SkinningSolver&&) noexcept = default;
+SkinningSolver& SkinningSolver::operator=(SkinningSolver&&) noexcept = default;
+
+Eigen::MatrixXd SkinningSolver::solve_indicators(const std::vector<int>& closest_primitive,
+                                                 int primitive_count) const {
+  const Eigen::Index n = vertex_count();
+  if (static_cast<Eigen::Index>(closest_primitive.size()) != n)
+    throw InputError("skinning: expected one primitive per vertex (" + std::to_string(n) +
+                     "), got " + std::to_string(closest_primitive.size()));
+  Eigen::MatrixXd right_side = Eigen::MatrixXd::Zero(n, primitive_count);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int j = closest_primitive[i];
+    if (j < 0 || j >= primitive_count)
+      throw InputError("skinning: primitive index " + std::to_string(j) + " out of range");
+    right_side(i, j) = mass_[i];
+  }
+  return factorization_->solver.solve(right_side);
+}
+
+SkinningWeights SkinningSolver::weights(const SphereMeshLevel& level, const Vertices& vertices,
+                                        int max_influences) const {
+  const Eigen::Index n = vertex_count();
+  if (vertices.rows() != n)
+    throw InputError("skinning: expected " + std::to_string(n) + " vertices, got " +
+                     std::to_string(vertices.rows()));
+  if (max_influences < 0) throw InputError("skinning: max_influences must be >= 0");
+  const std::vector<int> closest = closest_control_primitives(vertices, level);
+  const int primitive_count = control_primitive_count(level.sphere_mesh);
+  const int k = max_influences == 0 ? primitive_count : std::min(max_influences, primitive_count);
+
+  // Blocks of right-hand sides; each column offers its (clamped) weights to the top-k.
+  StrongestInfluences strongest(n, k);
+  Eigen::MatrixXd right_side(n, kSolveBlock);
+  for (int first = 0; first < primitive_count; first += kSolveBlock) {
+    const int count = std::min(kSolveBlock, primitive_count - first);
+    right_side.setZero(n, count);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int column = closest[i] - first;
+      if (column >= 0 && column < count) right_side(i, column) = mass_[i];
+    }
+    const Eigen::MatrixXd block = factorization_->solver.solve(right_side);
+    for (int c = 0; c < count; ++c)
+      for (Eigen::Index i = 0; i < n; ++i) strongest.offer(i, first + c, block(i, c));
+  }
+  strongest.renormalise();
+  return std::move(strongest.kept);
+}
+
+SkinningWeights skinning_weights(const TriangleMesh& mesh, const SphereMeshLevel& level,
+                                 int max_influences, double spread) {
+  return SkinningSolver(mesh, spread).weights(level, mesh.vertices, max_influences);
+}
+
+}  // namespace spheremesh
