@@ -5,23 +5,22 @@
 #include <limits>
 #include <string>
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/Geometry>
 
 #include "spheremesh/errors.h"
+#include "supernodal_cholesky.h"
 
 namespace spheremesh {
 
-// CHOLMOD's supernodal factorisation: measured against Eigen's SimplicialLDLT in
-// benchmarks/skinning_benchmark.cpp (docs/skinning.md has the figures).
 struct SkinningSolver::Factorization {
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> solver;
+  explicit Factorization(const Eigen::SparseMatrix<double>& system) : cholesky(system) {}
+  SupernodalCholesky cholesky;
 };
 
 namespace {
 
-// Columns solved together: CHOLMOD's supernodal solve runs a block of right-hand sides through
-// dense kernels, while a block keeps the #V x block buffers small.
+// Columns solved together: wide enough for the supernodal solve's dense kernels to run near
+// their peak, narrow enough to keep the #V x block buffers small.
 constexpr int kSolveBlock = 32;
 
 // Primitives incident to each sphere, as offsets + data (CSR): wire edges and triangles only.
@@ -247,7 +246,7 @@ Eigen::VectorXd lumped_mass(const TriangleMesh& mesh) {
 }
 
 SkinningSolver::SkinningSolver(const TriangleMesh& mesh, double spread)
-    : spread_(spread), factorization_(std::make_unique<Factorization>()) {
+    : spread_(spread) {
   check_solver_mesh(mesh, spread);
   const double diffusion_length = spread * std::max(bounding_box_diagonal(mesh.vertices),
                                                     std::numeric_limits<double>::min());
@@ -255,9 +254,7 @@ SkinningSolver::SkinningSolver(const TriangleMesh& mesh, double spread)
   mass_ = lambda * lumped_mass(mesh);
   Eigen::SparseMatrix<double> system = cotangent_laplacian(mesh);
   system.diagonal() += mass_;
-  factorization_->solver.compute(system);
-  if (factorization_->solver.info() != Eigen::Success)
-    throw InputError("skinning: the screened Laplacian could not be factored");
+  factorization_ = std::make_unique<Factorization>(system);
 }
 
 SkinningSolver::~SkinningSolver() = default;
@@ -270,14 +267,16 @@ Eigen::MatrixXd SkinningSolver::solve_indicators(const std::vector<int>& closest
   if (static_cast<Eigen::Index>(closest_primitive.size()) != n)
     throw InputError("skinning: expected one primitive per vertex (" + std::to_string(n) +
                      "), got " + std::to_string(closest_primitive.size()));
-  Eigen::MatrixXd right_side = Eigen::MatrixXd::Zero(n, primitive_count);
+  RowMajorBlock right_side = RowMajorBlock::Zero(n, primitive_count);
   for (Eigen::Index i = 0; i < n; ++i) {
     const int j = closest_primitive[i];
     if (j < 0 || j >= primitive_count)
       throw InputError("skinning: primitive index " + std::to_string(j) + " out of range");
     right_side(i, j) = mass_[i];
   }
-  return factorization_->solver.solve(right_side);
+  RowMajorBlock work;
+  factorization_->cholesky.solve_in_place(right_side, work);
+  return right_side;
 }
 
 SkinningWeights SkinningSolver::weights(const SphereMeshLevel& level, const Vertices& vertices,
@@ -293,7 +292,7 @@ SkinningWeights SkinningSolver::weights(const SphereMeshLevel& level, const Vert
 
   // Blocks of right-hand sides; each column offers its (clamped) weights to the top-k.
   StrongestInfluences strongest(n, k);
-  Eigen::MatrixXd right_side(n, kSolveBlock);
+  RowMajorBlock right_side(n, kSolveBlock), work;
   for (int first = 0; first < primitive_count; first += kSolveBlock) {
     const int count = std::min(kSolveBlock, primitive_count - first);
     right_side.setZero(n, count);
@@ -301,9 +300,9 @@ SkinningWeights SkinningSolver::weights(const SphereMeshLevel& level, const Vert
       const int column = closest[i] - first;
       if (column >= 0 && column < count) right_side(i, column) = mass_[i];
     }
-    const Eigen::MatrixXd block = factorization_->solver.solve(right_side);
-    for (int c = 0; c < count; ++c)
-      for (Eigen::Index i = 0; i < n; ++i) strongest.offer(i, first + c, block(i, c));
+    factorization_->cholesky.solve_in_place(right_side, work);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int c = 0; c < count; ++c) strongest.offer(i, first + c, right_side(i, c));
   }
   strongest.renormalise();
   return std::move(strongest.kept);
