@@ -8,8 +8,8 @@ target_compile_options(spheremesh_core PRIVATE -Wall -Wextra)
 # CHOLMOD (SuiteSparse) for the skinning solver's sparse Cholesky; Debian ships no CMake config.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-target_include_directories(spheremesh_core PUBLIC ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(spheremesh_core PUBLIC ${CHOLMOD_LIBRARY})
+target_include_directories(spheremesh_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(spheremesh_core PRIVATE ${CHOLMOD_LIBRARY})
 
 # The command-line tool, written to build/spheremesh as CONTRACT.md fixes.
 file(GLOB SPHEREMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -61,11 +61,11 @@ void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices) {
     spheres.row(w) = fit.sphere.transpose();
   }
 
-  // 4. Back to input units. Leaves take the caller's coordinates verbatim (no round trip).
+  // 4. Back to input units, every node (leaves too) by the same arithmetic as the decimation,
+  //    so that refitting the undeformed mesh reproduces its spheres bit for bit.
   spheres.leftCols<3>() =
       (spheres.leftCols<3>() * normalization.scale).rowwise() + normalization.centre.transpose();
   spheres.col(3) *= normalization.scale;
-  spheres.topLeftCorner(leaf_count, 3) = vertices;
   hierarchy.mesh.vertices = vertices;
 }
 
