@@ -191,11 +191,13 @@ std::vector<int> closest_control_primitives(const Vertices& vertices,
     const Eigen::Vector3d x = vertices.row(i).transpose();
     const int sphere = level.vertex_sphere[i];
     int best = sphere;
-    double best_distance = primitive_distance(sphere_mesh, sphere, x) - tie;
+    double best_distance = primitive_distance(sphere_mesh, sphere, x);
+    // Incident primitives come edges first, then triangles; a rival must be closer by more
+    // than round-off, so that near-ties resolve the same way at every scale.
     for (int a = incidence.offsets[sphere]; a < incidence.offsets[sphere + 1]; ++a) {
       const int primitive = incidence.primitives[a];
       const double distance = primitive_distance(sphere_mesh, primitive, x);
-      if (distance < best_distance) {
+      if (distance < best_distance - tie) {
         best = primitive;
         best_distance = distance;
       }

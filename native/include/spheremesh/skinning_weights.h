@@ -23,9 +23,9 @@ int control_primitive_count(const SphereMesh& sphere_mesh);
 
 /// Per mesh vertex, the control primitive whose geometry (sphere, round cone, slab) is closest
 /// to it among the vertex's own sphere (level.vertex_sphere) and the wire edges and triangles
-/// incident to that sphere. Ties (within 1e-9 of the bbox diagonal) go to the sphere, so a
-/// sphere owns the joint and cap zones around it and an edge or triangle the span between its
-/// spheres. `vertices` (#V x 3) is the shape the level was fitted to. #V entries.
+/// incident to that sphere. Ties (within 1e-9 of the bbox diagonal) go to the sphere, then to
+/// edges before triangles, so a sphere owns the joint and cap zones around it and an edge or
+/// triangle the span between its spheres. `vertices` (#V x 3) is the shape the level was fitted to. #V entries.
 /// Throws InputError when vertex_sphere's size differs from #V or indexes outside the level.
 std::vector<int> closest_control_primitives(const Vertices& vertices,
                                             const SphereMeshLevel& level);
