@@ -1,0 +1,90 @@
+#pragma once
+// Distances to a sphere-mesh's geometry (paper §2, SPEC §1): a sphere, a round cone (the
+// convex hull of two spheres), a slab (the convex hull of three spheres), and the union of a
+// whole sphere-mesh's primitives through a bounding-volume hierarchy.
+//
+// Every primitive is the union of the spheres interpolated linearly over its simplex, so its
+// signed distance is  min over the simplex of |p - c(λ)| - r(λ):  exact outside (the distance
+// to the set) and exact inside (minus the depth) for these convex hulls. For a whole
+// sphere-mesh, the minimum over its primitives is exact outside the union and at its boundary;
+// inside it is negative with |value| <= the true depth (a point covered by two primitives may
+// be deeper in their union than in either).
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "spheremesh/aabb_tree.h"
+#include "spheremesh/sphere_mesh.h"
+
+namespace spheremesh {
+
+/// Signed distance (negative inside) from a point to one primitive, the nearest point of the
+/// primitive's surface, and the interpolated sphere (core point, radius) whose surface it is on.
+struct PrimitiveDistance {
+  double signed_distance;
+  Eigen::Vector3d closest_point;
+  Eigen::Vector3d core_point;
+  double core_radius;
+};
+
+/// `sphere` is (x, y, z, r), r >= 0 (r = 0: a point). Not validated (hot path).
+PrimitiveDistance distance_to_sphere(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere);
+
+/// Hull of two spheres. Handles one sphere inside the other (-> the larger sphere), equal radii
+/// (a capsule), zero radii (a segment) and coincident centres.
+PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
+                                         const Eigen::Vector4d& sphere1);
+
+/// Hull of three spheres. Where the point's nearest interpolated sphere lies inside the
+/// triangle of centres, the distance is to the face plane tangent to all three spheres on the
+/// point's side; otherwise (and for collinear or coincident centres, or spheres with no common
+/// tangent plane) it is the nearest of the three edge round cones.
+PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
+                                   const Eigen::Vector4d& sphere1, const Eigen::Vector4d& sphere2);
+
+/// One primitive of a sphere-mesh: sphere `index` (only spheres in no edge or triangle are
+/// primitives of the union), wire edge `index`, or triangle `index`.
+enum class PrimitiveKind : int { sphere = 0, edge = 1, triangle = 2 };
+struct SphereMeshPrimitive {
+  PrimitiveKind kind;
+  int index;
+};
+
+/// Distance to one primitive of `sphere_mesh` (indices not checked: use validated meshes).
+PrimitiveDistance distance_to_primitive(const SphereMesh& sphere_mesh, SphereMeshPrimitive primitive,
+                                        const Eigen::Vector3d& point);
+
+struct SphereMeshClosest {
+  double signed_distance;         // +inf for a sphere-mesh with no sphere
+  Eigen::Vector3d closest_point;  // on the nearest primitive's surface
+  SphereMeshPrimitive primitive;  // index -1 for a sphere-mesh with no sphere
+};
+
+/// Builds the hierarchy over a sphere-mesh's primitives once, then answers many queries
+/// (each O(log #primitives) in practice). Thread-safe for concurrent queries.
+class SphereMeshDistance {
+ public:
+  /// Validates (InputError as validate_sphere_mesh) and copies the sphere-mesh. An empty
+  /// sphere-mesh is accepted; every query then returns +inf.
+  explicit SphereMeshDistance(const SphereMesh& sphere_mesh);
+
+  /// The nearest primitive to `point` and the signed distance to it (see the file comment).
+  SphereMeshClosest closest(const Eigen::Vector3d& point) const;
+  double signed_distance(const Eigen::Vector3d& point) const;
+
+  const SphereMesh& sphere_mesh() const { return sphere_mesh_; }
+  /// The primitives of the union, in the tree's numbering.
+  const std::vector<SphereMeshPrimitive>& primitives() const { return primitives_; }
+  /// Corners of the box holding the whole union (min = +inf, max = -inf when empty).
+  Eigen::Vector3d bounds_min() const { return bounds_min_; }
+  Eigen::Vector3d bounds_max() const { return bounds_max_; }
+
+ private:
+  SphereMesh sphere_mesh_;
+  std::vector<SphereMeshPrimitive> primitives_;
+  AabbTree tree_;
+  Eigen::Vector3d bounds_min_, bounds_max_;
+};
+
+}  // namespace spheremesh

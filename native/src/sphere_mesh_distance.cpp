@@ -1,0 +1,178 @@
+// Closed-form distances to spheres, round cones and slabs, and the BVH over a sphere-mesh.
+#include "spheremesh/sphere_mesh_distance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace spheremesh {
+
+namespace {
+
+// The interpolated sphere (core, radius) nearest to `point` in the sense of |p - c| - r, and
+// the direction to use when the point sits exactly on the core.
+PrimitiveDistance from_core(const Eigen::Vector3d& point, const Eigen::Vector3d& core, double radius,
+                            const Eigen::Vector3d& fallback_direction) {
+  const Eigen::Vector3d offset = point - core;
+  const double length = offset.norm();
+  const Eigen::Vector3d direction = length > 0.0 ? Eigen::Vector3d(offset / length) : fallback_direction;
+  return {length - radius, core + radius * direction, core, radius};
+}
+
+const PrimitiveDistance& nearer(const PrimitiveDistance& a, const PrimitiveDistance& b) {
+  return b.signed_distance < a.signed_distance ? b : a;
+}
+
+}  // namespace
+
+PrimitiveDistance distance_to_sphere(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere) {
+  return from_core(point, sphere.head<3>(), sphere[3], Eigen::Vector3d::UnitX());
+}
+
+PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
+                                         const Eigen::Vector4d& sphere1) {
+  const Eigen::Vector3d c0 = sphere0.head<3>(), axis = sphere1.head<3>() - c0;
+  const double r0 = sphere0[3], r1 = sphere1[3];
+  const double length = axis.norm();
+  // sin of the cone's half-angle; |sin| >= 1 means one sphere holds the other.
+  const double sine = length > 0.0 ? (r0 - r1) / length : 2.0;
+  const double cosine_squared = 1.0 - sine * sine;
+  if (!(cosine_squared > 1e-18)) {
+    return distance_to_sphere(point, r0 >= r1 ? sphere0 : sphere1);
+  }
+  // In the plane of the axis and the point: along-axis coordinate a, radial distance b. The
+  // nearest interpolated sphere satisfies (a - λL) / |p - c(λ)| = sin, i.e. a - λL = b tan.
+  const Eigen::Vector3d unit_axis = axis / length;
+  const Eigen::Vector3d relative = point - c0;
+  const double along = relative.dot(unit_axis);
+  const double radial = (relative - along * unit_axis).norm();
+  const double tangent = sine / std::sqrt(cosine_squared);
+  const double lambda = std::clamp((along - radial * tangent) / length, 0.0, 1.0);
+  return from_core(point, c0 + lambda * axis, r0 + lambda * (r1 - r0), unit_axis.unitOrthogonal());
+}
+
+PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
+                                   const Eigen::Vector4d& sphere1, const Eigen::Vector4d& sphere2) {
+  const Eigen::Vector3d c0 = sphere0.head<3>();
+  const Eigen::Vector3d e1 = sphere1.head<3>() - c0, e2 = sphere2.head<3>() - c0;
+  const double r0 = sphere0[3], dr1 = sphere1[3] - r0, dr2 = sphere2[3] - r0;
+  const Eigen::Vector3d normal_raw = e1.cross(e2);
+  const double twice_area = normal_raw.norm();
+  // Relative collinearity test: |e1 x e2| against |e1||e2| (scale-free).
+  if (twice_area > 1e-12 * e1.norm() * e2.norm()) {
+    const Eigen::Vector3d normal = normal_raw / twice_area;
+    const double g11 = e1.squaredNorm(), g12 = e1.dot(e2), g22 = e2.squaredNorm();
+    const double det = g11 * g22 - g12 * g12;
+    // The in-plane part of the face normal n: n.e1 = -dr1, n.e2 = -dr2 (tangent to all three).
+    const double alpha = (g22 * -dr1 - g12 * -dr2) / det, beta = (g11 * -dr2 - g12 * -dr1) / det;
+    const Eigen::Vector3d in_plane = alpha * e1 + beta * e2;
+    const double in_plane_squared = in_plane.squaredNorm();
+    if (in_plane_squared < 1.0 - 1e-12) {
+      const double height = normal.dot(point - c0);
+      const double out_of_plane = std::copysign(std::sqrt(1.0 - in_plane_squared), height);
+      const Eigen::Vector3d face_normal = in_plane + out_of_plane * normal;
+      // Walk from the point against the face normal down to the centres' plane.
+      const Eigen::Vector3d core = point - (height / out_of_plane) * face_normal;
+      const Eigen::Vector3d w = core - c0;
+      const double b1 = (g22 * w.dot(e1) - g12 * w.dot(e2)) / det;
+      const double b2 = (g11 * w.dot(e2) - g12 * w.dot(e1)) / det;
+      if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0) {
+        return from_core(point, core, r0 + b1 * dr1 + b2 * dr2, face_normal);
+      }
+    }
+  }
+  // The minimum over the triangle lies on its boundary (the function is convex).
+  return nearer(nearer(distance_to_round_cone(point, sphere0, sphere1),
+                       distance_to_round_cone(point, sphere1, sphere2)),
+                distance_to_round_cone(point, sphere0, sphere2));
+}
+
+PrimitiveDistance distance_to_primitive(const SphereMesh& sphere_mesh, SphereMeshPrimitive primitive,
+                                        const Eigen::Vector3d& point) {
+  const Spheres& spheres = sphere_mesh.spheres;
+  switch (primitive.kind) {
+    case PrimitiveKind::sphere:
+      return distance_to_sphere(point, spheres.row(primitive.index).transpose());
+    case PrimitiveKind::edge: {
+      const auto edge = sphere_mesh.edges.row(primitive.index);
+      return distance_to_round_cone(point, spheres.row(edge[0]).transpose(),
+                                    spheres.row(edge[1]).transpose());
+    }
+    case PrimitiveKind::triangle:
+    default: {
+      const auto triangle = sphere_mesh.triangles.row(primitive.index);
+      return distance_to_slab(point, spheres.row(triangle[0]).transpose(),
+                              spheres.row(triangle[1]).transpose(), spheres.row(triangle[2]).transpose());
+    }
+  }
+}
+
+SphereMeshDistance::SphereMeshDistance(const SphereMesh& sphere_mesh) : sphere_mesh_(sphere_mesh) {
+  validate_sphere_mesh(sphere_mesh_);
+  const Spheres& spheres = sphere_mesh_.spheres;
+  // Spheres of an edge or a triangle lie inside its hull: only lone spheres are primitives.
+  std::vector<char> in_simplex(spheres.rows(), 0);
+  for (int e = 0; e < sphere_mesh_.edges.rows(); ++e)
+    for (int k = 0; k < 2; ++k) in_simplex[sphere_mesh_.edges(e, k)] = 1;
+  for (int t = 0; t < sphere_mesh_.triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) in_simplex[sphere_mesh_.triangles(t, k)] = 1;
+  for (int s = 0; s < spheres.rows(); ++s)
+    if (!in_simplex[s]) primitives_.push_back({PrimitiveKind::sphere, s});
+  for (int e = 0; e < sphere_mesh_.edges.rows(); ++e) primitives_.push_back({PrimitiveKind::edge, e});
+  for (int t = 0; t < sphere_mesh_.triangles.rows(); ++t)
+    primitives_.push_back({PrimitiveKind::triangle, t});
+
+  // A primitive's box: the union of its spheres' boxes (the hull lies inside it).
+  const int count = static_cast<int>(primitives_.size());
+  BoxCorners box_min(count, 3), box_max(count, 3);
+  bounds_min_.setConstant(std::numeric_limits<double>::infinity());
+  bounds_max_ = -bounds_min_;
+  for (int p = 0; p < count; ++p) {
+    const SphereMeshPrimitive primitive = primitives_[p];
+    int corners[3] = {primitive.index, -1, -1};
+    int corner_count = 1;
+    if (primitive.kind == PrimitiveKind::edge) {
+      corner_count = 2;
+      for (int k = 0; k < 2; ++k) corners[k] = sphere_mesh_.edges(primitive.index, k);
+    } else if (primitive.kind == PrimitiveKind::triangle) {
+      corner_count = 3;
+      for (int k = 0; k < 3; ++k) corners[k] = sphere_mesh_.triangles(primitive.index, k);
+    }
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int k = 0; k < corner_count; ++k) {
+      const Eigen::Vector3d centre = spheres.row(corners[k]).head<3>().transpose();
+      const double radius = spheres(corners[k], 3);
+      lo = lo.cwiseMin(centre - Eigen::Vector3d::Constant(radius));
+      hi = hi.cwiseMax(centre + Eigen::Vector3d::Constant(radius));
+    }
+    box_min.row(p) = lo.transpose();
+    box_max.row(p) = hi.transpose();
+    bounds_min_ = bounds_min_.cwiseMin(lo);
+    bounds_max_ = bounds_max_.cwiseMax(hi);
+  }
+  tree_ = build_aabb_tree(box_min, box_max);
+}
+
+SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point) const {
+  double best = 0.0;
+  const int nearest = closest_primitive(
+      tree_, point,
+      [&](int p) { return distance_to_primitive(sphere_mesh_, primitives_[p], point).signed_distance; },
+      best);
+  if (nearest < 0) {
+    return {std::numeric_limits<double>::infinity(), point, {PrimitiveKind::sphere, -1}};
+  }
+  const PrimitiveDistance found = distance_to_primitive(sphere_mesh_, primitives_[nearest], point);
+  return {found.signed_distance, found.closest_point, primitives_[nearest]};
+}
+
+double SphereMeshDistance::signed_distance(const Eigen::Vector3d& point) const {
+  double best = 0.0;
+  closest_primitive(
+      tree_, point,
+      [&](int p) { return distance_to_primitive(sphere_mesh_, primitives_[p], point).signed_distance; },
+      best);
+  return best;
+}
+
+}  // namespace spheremesh
