@@ -1,0 +1,204 @@
+// Marching tetrahedra on the Freudenthal (Kuhn) subdivision of a grid: every cube is cut into
+// six tetrahedra around its main diagonal, the same way in every cube, so neighbouring cubes
+// share their tetrahedra's faces and the surface closes up with no case table beyond 3 cases.
+#include "spheremesh/boundary_mesh.h"
+
+#include <array>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "spheremesh/errors.h"
+
+namespace spheremesh {
+
+namespace {
+
+constexpr int kBlockCells = 8;  // the narrow band is decided per block of 8³ cells
+
+// The six tetrahedra of a cube as corner bit masks (x = 1, y = 2, z = 4): monotone paths from
+// corner 0 to corner 7, one per order of the axes.
+constexpr std::array<std::array<int, 4>, 6> kTetrahedra = {{
+    {0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}}};
+
+struct Grid {
+  Eigen::Vector3d origin;
+  double cell = 0.0;
+  std::array<int, 3> cells{};  // per axis
+
+  Eigen::Vector3d point(int i, int j, int k) const { return origin + cell * Eigen::Vector3d(i, j, k); }
+  long long point_index(int i, int j, int k) const {
+    return (static_cast<long long>(i) * (cells[1] + 1) + j) * (cells[2] + 1) + k;
+  }
+};
+
+class TetrahedraMesher {
+ public:
+  TetrahedraMesher(const SphereMeshDistance& distance, const Grid& grid) : distance_(distance), grid_(grid) {}
+
+  // Meshes the cells [start, start + size) of one block, given the signed distance at its
+  // (size + 1)³ grid points (x slowest).
+  void mesh_block(const std::array<int, 3>& start, const std::array<int, 3>& size,
+                  const std::vector<double>& values) {
+    auto local = [&](int i, int j, int k) { return (i * (size[1] + 1) + j) * (size[2] + 1) + k; };
+    for (int i = 0; i < size[0]; ++i)
+      for (int j = 0; j < size[1]; ++j)
+        for (int k = 0; k < size[2]; ++k) {
+          std::array<double, 8> corner_value;
+          int inside = 0;
+          for (int c = 0; c < 8; ++c) {
+            corner_value[c] = values[local(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))];
+            inside += corner_value[c] < 0.0;
+          }
+          if (inside == 0 || inside == 8) continue;
+          mesh_cube({start[0] + i, start[1] + j, start[2] + k}, corner_value);
+        }
+  }
+
+  TriangleMesh take_mesh() {
+    TriangleMesh mesh;
+    mesh.vertices.resize(static_cast<Eigen::Index>(vertices_.size()), 3);
+    for (size_t v = 0; v < vertices_.size(); ++v) mesh.vertices.row(v) = vertices_[v].transpose();
+    mesh.triangles.resize(static_cast<Eigen::Index>(triangles_.size()), 3);
+    for (size_t t = 0; t < triangles_.size(); ++t)
+      for (int k = 0; k < 3; ++k) mesh.triangles(t, k) = triangles_[t][k];
+    return mesh;
+  }
+
+ private:
+  void mesh_cube(const std::array<int, 3>& cube, const std::array<double, 8>& corner_value) {
+    for (const auto& tetrahedron : kTetrahedra) {
+      std::array<int, 4> inside, outside;
+      int inside_count = 0, outside_count = 0;
+      for (int corner : tetrahedron) {
+        if (corner_value[corner] < 0.0)
+          inside[inside_count++] = corner;
+        else
+          outside[outside_count++] = corner;
+      }
+      if (inside_count == 0 || outside_count == 0) continue;
+      // Orientation from the grid: the triangle through the midpoints of the cut edges (never
+      // degenerate, unlike the crossings themselves) must face from inside to outside corners.
+      auto offset = [](int corner) { return Eigen::Vector3d(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1); };
+      Eigen::Vector3d outward = Eigen::Vector3d::Zero();
+      for (int n = 0; n < outside_count; ++n) outward += offset(outside[n]) / outside_count;
+      for (int n = 0; n < inside_count; ++n) outward -= offset(inside[n]) / inside_count;
+      auto add_triangle = [&](std::array<std::array<int, 2>, 3> cut_edges) {
+        auto midpoint = [&](int n) -> Eigen::Vector3d { return 0.5 * (offset(cut_edges[n][0]) + offset(cut_edges[n][1])); };
+        const Eigen::Vector3d normal = (midpoint(1) - midpoint(0)).cross(midpoint(2) - midpoint(0));
+        if (normal.dot(outward) < 0.0) std::swap(cut_edges[1], cut_edges[2]);
+        std::array<int, 3> corners;
+        for (int n = 0; n < 3; ++n) corners[n] = edge_vertex(cube, cut_edges[n][0], cut_edges[n][1], corner_value);
+        triangles_.push_back(corners);
+      };
+      if (inside_count == 1 || outside_count == 1) {
+        // One corner cut off: the triangle on its three edges.
+        const bool lone_inside = inside_count == 1;
+        const int lone = lone_inside ? inside[0] : outside[0];
+        const std::array<int, 4>& others = lone_inside ? outside : inside;
+        add_triangle({{{lone, others[0]}, {lone, others[1]}, {lone, others[2]}}});
+      } else {
+        // Two against two: the quad on edges a-c, a-d, b-d, b-c, in this cyclic order.
+        const int a = inside[0], b = inside[1], c = outside[0], d = outside[1];
+        add_triangle({{{a, c}, {a, d}, {b, d}}});
+        add_triangle({{{a, c}, {b, d}, {b, c}}});
+      }
+    }
+  }
+
+  int edge_vertex(const std::array<int, 3>& cube, int corner_a, int corner_b,
+                  const std::array<double, 8>& corner_value) {
+    // Kuhn edges join corners whose masks nest: key the edge by its lower end and direction.
+    const int low = corner_a < corner_b ? corner_a : corner_b, high = corner_a ^ corner_b ^ low;
+    const long long key = grid_.point_index(cube[0] + (low & 1), cube[1] + ((low >> 1) & 1),
+                                            cube[2] + ((low >> 2) & 1)) * 8 + (high ^ low);
+    const auto found = vertex_of_edge_.find(key);
+    if (found != vertex_of_edge_.end()) return found->second;
+    auto corner_point = [&](int c) {
+      return grid_.point(cube[0] + (c & 1), cube[1] + ((c >> 1) & 1), cube[2] + ((c >> 2) & 1));
+    };
+    const int index = static_cast<int>(vertices_.size());
+    vertices_.push_back(surface_crossing(corner_point(corner_a), corner_value[corner_a],
+                                         corner_point(corner_b), corner_value[corner_b]));
+    vertex_of_edge_.emplace(key, index);
+    return index;
+  }
+
+  // The zero of the signed distance on segment [a, b] (values of opposite sign at its ends),
+  // by regula falsi with the Illinois correction: superlinear, never leaves the bracket.
+  Eigen::Vector3d surface_crossing(Eigen::Vector3d a, double value_a, Eigen::Vector3d b, double value_b) const {
+    const double tolerance = 1e-6 * grid_.cell;
+    Eigen::Vector3d x = a;
+    int last_side = 0;
+    for (int iteration = 0; iteration < 8; ++iteration) {
+      x = a + (value_a / (value_a - value_b)) * (b - a);
+      const double value = distance_.signed_distance(x);
+      if (std::abs(value) <= tolerance) break;
+      if ((value < 0.0) == (value_a < 0.0)) {
+        a = x, value_a = value;
+        if (last_side == -1) value_b *= 0.5;
+        last_side = -1;
+      } else {
+        b = x, value_b = value;
+        if (last_side == 1) value_a *= 0.5;
+        last_side = 1;
+      }
+    }
+    return x;
+  }
+
+  const SphereMeshDistance& distance_;
+  const Grid& grid_;
+  std::vector<Eigen::Vector3d> vertices_;
+  std::vector<std::array<int, 3>> triangles_;
+  std::unordered_map<long long, int> vertex_of_edge_;
+};
+
+}  // namespace
+
+BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution) {
+  if (resolution < 2 || resolution > 2048) {
+    throw InputError("boundary mesh resolution " + std::to_string(resolution) + " is outside [2, 2048]");
+  }
+  BoundaryMesh result;
+  const Eigen::Vector3d extent = distance.bounds_max() - distance.bounds_min();
+  if (distance.primitives().empty() || !(extent.maxCoeff() > 0.0)) return result;
+
+  // Pad by more than a cell so that the grid's outer layer is outside the union.
+  Grid grid;
+  grid.cell = extent.maxCoeff() / resolution;
+  grid.origin = distance.bounds_min() - Eigen::Vector3d::Constant(1.5 * grid.cell);
+  for (int axis = 0; axis < 3; ++axis) {
+    grid.cells[axis] = static_cast<int>(std::ceil(extent[axis] / grid.cell)) + 3;
+  }
+  result.cell_size = grid.cell;
+
+  TetrahedraMesher mesher(distance, grid);
+  std::vector<double> values;
+  std::array<int, 3> start, size;
+  for (start[0] = 0; start[0] < grid.cells[0]; start[0] += kBlockCells)
+    for (start[1] = 0; start[1] < grid.cells[1]; start[1] += kBlockCells)
+      for (start[2] = 0; start[2] < grid.cells[2]; start[2] += kBlockCells) {
+        for (int axis = 0; axis < 3; ++axis) size[axis] = std::min(kBlockCells, grid.cells[axis] - start[axis]);
+        // The distance is 1-Lipschitz: a block whose centre is farther from the surface than
+        // its half diagonal holds no crossing.
+        const Eigen::Vector3d half = 0.5 * grid.cell * Eigen::Vector3d(size[0], size[1], size[2]);
+        const Eigen::Vector3d centre = grid.point(start[0], start[1], start[2]) + half;
+        if (std::abs(distance.signed_distance(centre)) > half.norm() * (1.0 + 1e-9)) continue;
+        values.resize(static_cast<size_t>(size[0] + 1) * (size[1] + 1) * (size[2] + 1));
+        size_t n = 0;
+        for (int i = 0; i <= size[0]; ++i)
+          for (int j = 0; j <= size[1]; ++j)
+            for (int k = 0; k <= size[2]; ++k)
+              values[n++] = distance.signed_distance(grid.point(start[0] + i, start[1] + j, start[2] + k));
+        mesher.mesh_block(start, size, values);
+      }
+  result.mesh = mesher.take_mesh();
+  return result;
+}
+
+BoundaryMesh boundary_mesh(const SphereMesh& sphere_mesh, int resolution) {
+  return boundary_mesh(SphereMeshDistance(sphere_mesh), resolution);
+}
+
+}  // namespace spheremesh

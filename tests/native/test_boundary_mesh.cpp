@@ -1,0 +1,106 @@
+// The boundary mesh of a sphere-mesh's union: closed, outward, and close to the exact surface.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "closed_form_shapes.h"
+#include "spheremesh/boundary_mesh.h"
+#include "spheremesh/errors.h"
+#include "spheremesh/surface_sampling.h"
+#include "spheremesh/triangle_mesh_distance.h"
+
+namespace spheremesh {
+namespace {
+
+SphereMesh make_sphere_mesh(const std::vector<Eigen::Vector4d>& spheres, const std::vector<Eigen::Vector2i>& edges,
+                            const std::vector<Eigen::Vector3i>& triangles) {
+  SphereMesh sphere_mesh;
+  sphere_mesh.spheres.resize(spheres.size(), 4);
+  for (size_t i = 0; i < spheres.size(); ++i) sphere_mesh.spheres.row(i) = spheres[i].transpose();
+  sphere_mesh.edges.resize(edges.size(), 2);
+  for (size_t i = 0; i < edges.size(); ++i) sphere_mesh.edges.row(i) = edges[i].transpose();
+  sphere_mesh.triangles.resize(triangles.size(), 3);
+  for (size_t i = 0; i < triangles.size(); ++i) sphere_mesh.triangles.row(i) = triangles[i].transpose();
+  return sphere_mesh;
+}
+
+// Every directed edge once and its reverse once: closed, edge-manifold and consistently
+// oriented. Returns the Euler characteristic.
+int expect_closed_oriented(const TriangleMesh& mesh) {
+  std::map<std::pair<int, int>, int> directed;
+  for (int t = 0; t < mesh.triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) ++directed[{mesh.triangles(t, k), mesh.triangles(t, (k + 1) % 3)}];
+  int bad = 0;
+  for (const auto& [edge, count] : directed) {
+    const auto reverse = directed.find({edge.second, edge.first});
+    bad += count != 1 || reverse == directed.end() || reverse->second != 1;
+  }
+  EXPECT_EQ(bad, 0) << "edges used other than once in each direction";
+  return static_cast<int>(mesh.vertices.rows()) - static_cast<int>(directed.size() / 2) +
+         static_cast<int>(mesh.triangles.rows());
+}
+
+// Hausdorff distance between the boundary mesh and the exact surface, both ways: mesh samples
+// against the exact signed distance, and exact surface points against the mesh.
+double hausdorff_to_exact(const TriangleMesh& mesh, const SphereMeshDistance& exact,
+                          const std::vector<Eigen::Vector3d>& exact_surface_points) {
+  double worst = 0.0;
+  const Vertices samples = sample_surface(mesh, 50000);
+  for (int s = 0; s < samples.rows(); ++s) worst = std::max(worst, std::abs(exact.signed_distance(samples.row(s).transpose())));
+  const TriangleMeshDistance to_mesh(mesh);
+  for (const auto& p : exact_surface_points) worst = std::max(worst, to_mesh.closest(p).distance);
+  return worst;
+}
+
+// A single sphere: the vertices lie on it (they are moved onto the exact surface), the mesh is
+// a closed oriented sphere (Euler characteristic 2) enclosing about 4π/3.
+TEST(BoundaryMesh, UnitSphereIsClosedAndOnTheSurface) {
+  const SphereMesh one = make_sphere_mesh({{0, 0, 0, 1}}, {}, {});
+  const BoundaryMesh boundary = boundary_mesh(one, 32);
+  EXPECT_NEAR(boundary.cell_size, 2.0 / 32, 1e-12);
+  ASSERT_GT(boundary.mesh.triangles.rows(), 1000);
+  for (int v = 0; v < boundary.mesh.vertices.rows(); ++v)
+    ASSERT_NEAR(boundary.mesh.vertices.row(v).norm(), 1.0, 1e-6);
+  EXPECT_EQ(expect_closed_oriented(boundary.mesh), 2);
+  EXPECT_NEAR(test_shapes::signed_volume(boundary.mesh), 4 * M_PI / 3, 0.01 * 4 * M_PI / 3);
+}
+
+// A capsule, a tapered cone and a slab joined to a sphere (a concave crease where they meet):
+// the Hausdorff distance to the exact surface stays within one cell, and shrinks with it.
+TEST(BoundaryMesh, HausdorffToExactSurfaceWithinOneCell) {
+  const SphereMesh shape = make_sphere_mesh(
+      {{0, 0, 0, 0.5}, {3, 0, 0, 0.5}, {3, 2, 0, 0.2}, {0, 2, 0.3, 0.3}, {5, 0, 0, 0.9}, {1.5, -2, 0, 0.6}},
+      {{1, 4}, {0, 5}}, {{0, 1, 2}, {0, 2, 3}});
+  const SphereMeshDistance exact(shape);
+  // Exact surface points: random points pushed onto the surface of their nearest primitive,
+  // kept when no other primitive covers them.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-1.5, 6.5);
+  std::vector<Eigen::Vector3d> on_surface;
+  while (on_surface.size() < 20000) {
+    const SphereMeshClosest found = exact.closest({coordinate(random), coordinate(random) - 1, coordinate(random) - 3});
+    if (std::abs(exact.signed_distance(found.closest_point)) < 1e-9) on_surface.push_back(found.closest_point);
+  }
+  double previous = std::numeric_limits<double>::infinity();
+  for (int resolution : {48, 96, 192}) {
+    const BoundaryMesh boundary = boundary_mesh(exact, resolution);
+    EXPECT_EQ(expect_closed_oriented(boundary.mesh), 2) << "one closed genus-0 surface";
+    const double hausdorff = hausdorff_to_exact(boundary.mesh, exact, on_surface);
+    RecordProperty("hausdorff_in_cells_at_" + std::to_string(resolution), std::to_string(hausdorff / boundary.cell_size));
+    EXPECT_LT(hausdorff, boundary.cell_size) << "resolution " << resolution;
+    EXPECT_LT(hausdorff, previous);
+    previous = hausdorff;
+  }
+}
+
+// Bad resolutions are refused; an empty sphere-mesh gives an empty mesh.
+TEST(BoundaryMesh, RejectsBadResolutionAndAcceptsEmpty) {
+  const SphereMesh one = make_sphere_mesh({{0, 0, 0, 1}}, {}, {});
+  EXPECT_THROW(boundary_mesh(one, 1), InputError);
+  EXPECT_THROW(boundary_mesh(one, 100000), InputError);
+  EXPECT_EQ(boundary_mesh(SphereMesh{}, 16).mesh.triangles.rows(), 0);
+}
+
+}  // namespace
+}  // namespace spheremesh
