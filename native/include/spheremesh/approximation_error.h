@@ -1,0 +1,40 @@
+#pragma once
+// The paper's measures (Table 1): Hausdorff distance and the two mean distances between an
+// input surface and its approximation, a triangle mesh (e.g. the QEM baseline) or a sphere-mesh.
+#include "spheremesh/sphere_mesh.h"
+#include "spheremesh/triangle_mesh.h"
+
+namespace spheremesh {
+
+/// How densely the surfaces are sampled.
+struct ErrorSampling {
+  int samples = 200000;            // area-uniform samples on each surface (plus its vertices)
+  int boundary_resolution = 256;   // grid cells along the longest side for a sphere-mesh's boundary
+};
+
+/// Distances in the input's units. Means are over the area samples (area-weighted means over
+/// the surface); maxima over the area samples and the vertices.
+struct ApproximationError {
+  double hausdorff = 0.0;                    // max of the two one-sided maxima
+  double max_input_to_approximation = 0.0;
+  double max_approximation_to_input = 0.0;
+  double mean_input_to_approximation = 0.0;  // M12
+  double mean_approximation_to_input = 0.0;  // M21
+  double bounding_box_diagonal = 0.0;        // of the input, the unit of the paper's percentages
+};
+
+/// Input and approximation: triangle soups (validated; InputError if either has no area or
+/// sampling.samples < 1). Point-to-surface distances are exact (point-triangle through an AABB
+/// tree); only the sampling limits the accuracy.
+ApproximationError measure_error(const TriangleMesh& input, const TriangleMesh& approximation,
+                                 const ErrorSampling& sampling = {});
+
+/// The approximation's surface is the boundary of the union of its spheres, round cones and
+/// slabs. Input → approximation: the exact distance for input points outside the union; for
+/// points inside, the distance to the boundary mesh (boundary_mesh.h at
+/// sampling.boundary_resolution), whose vertices lie on the exact boundary. Approximation →
+/// input: samples of that boundary mesh. InputError for an empty sphere-mesh.
+ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& approximation,
+                                 const ErrorSampling& sampling = {});
+
+}  // namespace spheremesh
