@@ -14,6 +14,8 @@ struct Command {
 
 const Command kCommands[] = {
     {"approximate", run_approximate, "INPUT --spheres N [--sigma S] [--enrich EPS] [-o OUT.json] [--stats]"},
+    {"evaluate", run_evaluate, "INPUT APPROX [--json] [--samples N] [--resolution R]"},
+    {"qem", run_qem, "INPUT --vertices N -o OUT.(obj|off|ply)"},
 };
 
 void print_usage(std::ostream& out) {

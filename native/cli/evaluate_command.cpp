@@ -1,0 +1,85 @@
+// spheremesh evaluate INPUT APPROX [--json] [--samples N] [--resolution R]
+#include <iomanip>
+#include <iostream>
+
+#include "command_line.h"
+#include "commands.h"
+#include "spheremesh/approximation_error.h"
+#include "spheremesh/errors.h"
+#include "spheremesh/mesh_io.h"
+#include "spheremesh/mesh_preparation.h"
+#include "spheremesh/sphere_mesh_json.h"
+
+namespace {
+
+const char kUsage[] =
+    "spheremesh evaluate INPUT APPROX [--json] [--samples N] [--resolution R]\n"
+    "  Distances between the mesh INPUT and its approximation APPROX, in percent of INPUT's\n"
+    "  bounding-box diagonal: the Hausdorff distance H, the mean distance M12 from INPUT to\n"
+    "  APPROX and M21 from APPROX to INPUT (the paper's Table 1).\n"
+    "  APPROX is a sphere-mesh (.json), whose surface is the boundary of the union of its\n"
+    "  spheres, round cones and slabs, or a triangle mesh (OBJ, OFF, PLY, STL).\n"
+    "  Sampling: each surface gets N points spread uniformly by area (deterministic: systematic\n"
+    "  sampling of the cumulative area, R2 sequence inside triangles), plus its vertices for the\n"
+    "  maxima; means are over the area samples. Point-to-triangle distances are exact (AABB\n"
+    "  tree). A sphere-mesh is sampled through its boundary mesh, built by marching tetrahedra\n"
+    "  on a grid of R cells along its longest side with every sample moved onto the exact\n"
+    "  surface; input points outside the union get their exact distance to it.\n"
+    "  --samples N     area samples per surface, default 200000\n"
+    "  --resolution R  boundary grid cells along the sphere-mesh's longest side, default 256\n"
+    "  --json          print {\"hausdorff\": H, \"m12\": M12, \"m21\": M21} on stdout";
+
+bool is_sphere_mesh_file(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
+}  // namespace
+
+int run_evaluate(int argc, char** argv) {
+  return run_reporting_errors(kUsage, [&] {
+    const CommandLine args(argc, argv, {"--samples", "--resolution"}, {"--json", "--help"});
+    if (args.has("--help")) {
+      std::cout << kUsage << '\n';
+      return 0;
+    }
+    args.require_positional(2, "INPUT and APPROX");
+    const std::string input_path = args.positional()[0], approximation_path = args.positional()[1];
+    spheremesh::ErrorSampling sampling;
+    sampling.samples = args.integer("--samples", sampling.samples);
+    sampling.boundary_resolution = args.integer("--resolution", sampling.boundary_resolution);
+    if (sampling.samples < 1) throw UsageError("--samples must be at least 1");
+
+    spheremesh::TriangleMesh input;
+    try {
+      input = spheremesh::prepare_mesh(spheremesh::read_mesh(input_path)).mesh;
+    } catch (const spheremesh::InputError& error) {
+      throw spheremesh::InputError(input_path + ": " + error.what());
+    }
+    spheremesh::ApproximationError error;
+    try {
+      if (is_sphere_mesh_file(approximation_path)) {
+        error = spheremesh::measure_error(input, spheremesh::read_sphere_mesh(approximation_path), sampling);
+      } else {
+        error = spheremesh::measure_error(input, spheremesh::read_mesh(approximation_path), sampling);
+      }
+    } catch (const spheremesh::InputError& problem) {
+      throw spheremesh::InputError(approximation_path + ": " + problem.what());
+    }
+    const double percent = 100.0 / error.bounding_box_diagonal;
+    const double hausdorff = error.hausdorff * percent, m12 = error.mean_input_to_approximation * percent,
+                 m21 = error.mean_approximation_to_input * percent;
+    if (args.has("--json")) {
+      std::cout << std::setprecision(9) << "{\"hausdorff\": " << hausdorff << ", \"m12\": " << m12
+                << ", \"m21\": " << m21 << "}\n";
+    } else {
+      std::cout << std::fixed << std::setprecision(4) << "hausdorff " << hausdorff << " %  (input->approx max "
+                << error.max_input_to_approximation * percent << " %, approx->input max "
+                << error.max_approximation_to_input * percent << " %)\n"
+                << "m12       " << m12 << " %  (mean input->approx)\n"
+                << "m21       " << m21 << " %  (mean approx->input)\n"
+                << "(percent of the input's bounding-box diagonal " << std::defaultfloat
+                << error.bounding_box_diagonal << ")\n";
+    }
+    return 0;
+  });
+}
