@@ -67,3 +67,48 @@ class Hierarchy:
     def to_bytes(self) -> bytes: ...
     @staticmethod
     def from_bytes(data: bytes) -> "Hierarchy": ...
+
+# --- Rig: refit, skinning weights, deformation (native/include/spheremesh/skinning_weights.h) ---
+# Control primitives of a level are numbered spheres first, then wire edges, then triangles:
+# primitive j < k is sphere j, k <= j < k + e is edge j - k, the rest are triangles.
+
+def refit(hierarchy: Hierarchy, vertices: np.ndarray) -> None:
+    """Refits every node sphere to new positions (n, 3) of the vertices the Hierarchy was built
+    from (same order and connectivity). Linear time; levels extracted afterwards follow the new
+    shape. Raises ValueError on a wrong shape or non-finite coordinates."""
+
+def control_primitive_count(spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray) -> int: ...
+
+class SkinningSolver:
+    """Factors (L + lambda M) of one mesh once (cotangent Laplacian, lumped mass,
+    lambda = 1 / (spread * bbox diagonal)^2); every level's weights then cost only solves.
+
+    Build it on `hierarchy.prepared_vertices`, `hierarchy.prepared_triangles`. `spread` is how far
+    weights spread beyond a primitive's region, as a fraction of the bounding-box diagonal (they
+    decay like exp(-d / (spread * bbd))); scale- and translation-free."""
+    def __init__(self, vertices: np.ndarray, triangles: np.ndarray, spread: float = 0.02) -> None: ...
+    @property
+    def vertex_count(self) -> int: ...
+    @property
+    def spread(self) -> float: ...
+    def weights(self, spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
+                vertex_sphere: np.ndarray, vertices: np.ndarray,
+                max_influences: int = 4) -> tuple[np.ndarray, np.ndarray]:
+        """Weights of a level (pass `level.spheres, level.edges, level.triangles,
+        level.prepared_vertex_sphere` and the prepared vertices in the pose the level was fitted
+        to). Returns (primitives (n, K) int32, weights (n, K) float64): per vertex its K strongest
+        primitives, strongest first, weights >= 0 summing to 1; unused slots are (-1, 0).
+        K = min(max_influences, #primitives); max_influences = 0 keeps all."""
+
+def primitive_transforms(spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
+                         translations: np.ndarray, rotations: np.ndarray,
+                         scales: np.ndarray) -> np.ndarray:
+    """Per sphere x' = q + t + s R (x - q) about its centre q: translations (k, 3), rotations
+    (k, 4) quaternions (w, x, y, z), scales (k,) > 0. Returns (P, 3, 4) affine [A | b] per
+    control primitive: spheres as given, wire edges as bones stretched between their spheres,
+    triangles by the best similarity of their three centres."""
+
+def blend_skin(rest_vertices: np.ndarray, primitives: np.ndarray, weights: np.ndarray,
+               transforms: np.ndarray) -> np.ndarray:
+    """Linear blend skinning: (n, 3) deformed vertices from rest (n, 3), the (n, K) output of
+    SkinningSolver.weights and the (P, 3, 4) primitive transforms."""

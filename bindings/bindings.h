@@ -27,3 +27,4 @@ spheremesh::Vertices vertices_from_array(const DoubleArray& array, const char* w
 spheremesh::Triangles triangles_from_array(const IntArray& array, const char* what);
 
 void bind_approximation(pybind11::module_& module);
+void bind_skinning(pybind11::module_& module);
