@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "spheremesh/errors.h"
+#include "spheremesh/sphere_mesh_distance.h"
 #include "supernodal_cholesky.h"
 
 namespace spheremesh {
@@ -69,72 +70,19 @@ void check_level(const SphereMeshLevel& level, Eigen::Index vertex_count) {
   check_indices(level.sphere_mesh.triangles, "triangle");
 }
 
-// Until the exact distances of sphere_mesh_distance.h land: distance to the primitive's centre
-// skeleton (point, segment, triangle) minus the radius interpolated at the closest point. Exact
-// for spheres; for cones and slabs it only ranks primitives, which is all the assignment needs.
-double distance_to_sphere(const Eigen::Vector3d& x, const Eigen::Vector4d& s) {
-  return (x - s.head<3>()).norm() - s[3];
-}
-
-double distance_to_round_cone(const Eigen::Vector3d& x, const Eigen::Vector4d& a,
-                              const Eigen::Vector4d& b) {
-  const Eigen::Vector4d d = b - a;
-  const double length2 = d.head<3>().squaredNorm();
-  const double t = length2 > 0 ? std::clamp((x - a.head<3>()).dot(d.head<3>()) / length2, 0.0, 1.0) : 0.0;
-  return distance_to_sphere(x, a + t * d);
-}
-
-// Closest point of triangle (a, b, c) to x as barycentric weights (Ericson, Real-Time
-// Collision Detection, 5.1.5).
-Eigen::Vector3d closest_barycentric(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
-                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ax = x - a;
-  const double d1 = ab.dot(ax), d2 = ac.dot(ax);
-  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
-  const Eigen::Vector3d bx = x - b;
-  const double d3 = ab.dot(bx), d4 = ac.dot(bx);
-  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    return {1 - v, v, 0};
-  }
-  const Eigen::Vector3d cx = x - c;
-  const double d5 = ab.dot(cx), d6 = ac.dot(cx);
-  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 / (d2 - d6);
-    return {1 - w, 0, w};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0, 1 - w, w};
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0)) return {1, 0, 0};  // degenerate triangle: fall back to a corner
-  return {va / sum, vb / sum, vc / sum};
-}
-
-double distance_to_slab(const Eigen::Vector3d& x, const Eigen::Vector4d& a,
-                        const Eigen::Vector4d& b, const Eigen::Vector4d& c) {
-  const Eigen::Vector3d w = closest_barycentric(x, a.head<3>(), b.head<3>(), c.head<3>());
-  return distance_to_sphere(x, w[0] * a + w[1] * b + w[2] * c);
-}
-
-// Distance from x to control primitive j's geometry, negative inside.
+// Signed distance from x to control primitive j's exact geometry (SPEC §1), negative inside.
 double primitive_distance(const SphereMesh& sphere_mesh, int primitive, const Eigen::Vector3d& x) {
   const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
   const int edge_count = static_cast<int>(sphere_mesh.edges.rows());
   const auto sphere = [&](int s) -> Eigen::Vector4d { return sphere_mesh.spheres.row(s).transpose(); };
-  if (primitive < sphere_count) return distance_to_sphere(x, sphere(primitive));
+  if (primitive < sphere_count) return distance_to_sphere(x, sphere(primitive)).signed_distance;
   if (primitive < sphere_count + edge_count) {
     const auto edge = sphere_mesh.edges.row(primitive - sphere_count);
-    return distance_to_round_cone(x, sphere(edge[0]), sphere(edge[1]));
+    return distance_to_round_cone(x, sphere(edge[0]), sphere(edge[1])).signed_distance;
   }
   const auto triangle = sphere_mesh.triangles.row(primitive - sphere_count - edge_count);
-  return distance_to_slab(x, sphere(triangle[0]), sphere(triangle[1]), sphere(triangle[2]));
+  return distance_to_slab(x, sphere(triangle[0]), sphere(triangle[1]), sphere(triangle[2]))
+      .signed_distance;
 }
 
 void check_solver_mesh(const TriangleMesh& mesh, double spread) {
