@@ -1,0 +1,166 @@
+"""Blender objects that show one level of a sphere-mesh, built in bulk from numpy arrays.
+
+One collection per source object holds four objects, tagged with DISPLAY_PART: the spheres
+(red, one merged mesh of icospheres), the wire edges (yellow tubes), the triangles (blue) and the
+interpolated boundary surface (grey), the paper's colours. All are children of the source
+object, so they share its transform; their coordinates are the source mesh's local ones.
+"""
+import bmesh
+import bpy
+import numpy as np
+
+from . import mesh_arrays
+
+DISPLAY_PART = "sphere_meshes_display"
+SOURCE_PROPERTY = "sphere_meshes_source"  # on every object we make: the mesh it belongs to
+
+COLOURS = {
+    "spheres": (0.80, 0.08, 0.06, 1.0),
+    "edges": (0.95, 0.80, 0.10, 1.0),
+    "triangles": (0.10, 0.30, 0.90, 1.0),
+    "boundary": (0.75, 0.75, 0.75, 0.35),
+}
+VISIBILITY_SETTING = {part: "show_" + part for part in ("spheres", "edges", "triangles")}
+VISIBILITY_SETTING["boundary"] = "show_boundary"
+
+TUBE_SIDES = 8
+TUBE_RADIUS = 0.25  # of the sphere radius at each end: thin enough to see the spheres through
+
+
+def material(part):
+    """The shared material of a display part (viewport colour and Principled base colour)."""
+    name = "Sphere Mesh " + part.capitalize()
+    existing = bpy.data.materials.get(name)
+    if existing is not None:
+        return existing
+    colour = COLOURS[part]
+    created = bpy.data.materials.new(name)
+    created.diffuse_color = colour
+    created.use_nodes = True
+    shader = created.node_tree.nodes.get("Principled BSDF")
+    shader.inputs["Base Color"].default_value = colour
+    if colour[3] < 1.0:
+        shader.inputs["Alpha"].default_value = colour[3]
+        created.blend_method = "BLEND"
+        created.show_transparent_back = False
+    return created
+
+
+def _unit_icosphere():
+    sphere = bmesh.new()
+    try:
+        bmesh.ops.create_icosphere(sphere, subdivisions=2, radius=1.0)
+        vertices = np.array([v.co for v in sphere.verts], dtype=np.float64)
+        triangles = np.array([[v.index for v in f.verts] for f in sphere.faces], dtype=np.int32)
+    finally:
+        sphere.free()
+    return vertices, triangles
+
+
+def spheres_geometry(spheres):
+    """Vertices and triangles of one icosphere per row (x, y, z, r) of the (k, 4) `spheres`."""
+    unit_vertices, unit_triangles = _unit_icosphere()
+    vertices = spheres[:, None, :3] + spheres[:, None, 3:4] * unit_vertices[None]
+    offsets = len(unit_vertices) * np.arange(len(spheres), dtype=np.int32)
+    triangles = unit_triangles[None] + offsets[:, None, None]
+    return vertices.reshape(-1, 3), triangles.reshape(-1, 3)
+
+
+def tubes_geometry(spheres, edges):
+    """Vertices and triangles of a tapered tube along each (i, j) row of `edges`."""
+    start, end = spheres[edges[:, 0], :3], spheres[edges[:, 1], :3]
+    axis = end - start
+    axis /= np.maximum(np.linalg.norm(axis, axis=1, keepdims=True), 1e-30)
+    # Any vector not parallel to the axis gives a frame around it.
+    helper = np.where(np.abs(axis[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+    side_u = np.cross(axis, helper)
+    side_u /= np.linalg.norm(side_u, axis=1, keepdims=True)
+    side_v = np.cross(axis, side_u)
+    angles = np.linspace(0.0, 2.0 * np.pi, TUBE_SIDES, endpoint=False)
+    ring = np.cos(angles)[None, :, None] * side_u[:, None] + np.sin(angles)[None, :, None] * side_v[:, None]
+    radii = TUBE_RADIUS * spheres[edges, 3]  # (e, 2)
+    start_ring = start[:, None] + radii[:, 0, None, None] * ring
+    end_ring = end[:, None] + radii[:, 1, None, None] * ring
+    vertices = np.concatenate([start_ring, end_ring], axis=1)  # (e, 2 * sides, 3)
+    side = np.arange(TUBE_SIDES, dtype=np.int32)
+    following = (side + 1) % TUBE_SIDES
+    quads_as_triangles = np.concatenate([
+        np.stack([side, following, following + TUBE_SIDES], axis=1),
+        np.stack([side, following + TUBE_SIDES, side + TUBE_SIDES], axis=1)])
+    offsets = 2 * TUBE_SIDES * np.arange(len(edges), dtype=np.int32)
+    triangles = quads_as_triangles[None] + offsets[:, None, None]
+    return vertices.reshape(-1, 3), triangles.reshape(-1, 3)
+
+
+def _display_collection(source):
+    settings = source.sphere_meshes
+    collection = settings.display
+    if collection is None:
+        collection = bpy.data.collections.new(source.name + " Sphere Mesh")
+        bpy.context.scene.collection.children.link(collection)
+        settings.display = collection
+    return collection
+
+
+def _add_part(collection, source, part, mesh):
+    mesh.materials.append(material(part))
+    obj = bpy.data.objects.new(mesh.name, mesh)
+    obj[DISPLAY_PART] = part
+    obj[SOURCE_PROPERTY] = source
+    obj.parent = source
+    obj.hide_select = True  # the artist grabs the rig's handles, not the display
+    collection.objects.link(obj)
+    return obj
+
+
+def remove_display(source):
+    """Deletes the display collection of `source`, its objects and their meshes."""
+    collection = source.sphere_meshes.display
+    if collection is None:
+        return
+    _remove_parts(collection)
+    bpy.data.collections.remove(collection)
+
+
+def _remove_parts(collection):
+    for obj in list(collection.objects):
+        mesh = obj.data
+        bpy.data.objects.remove(obj)
+        if mesh is not None and mesh.users == 0:
+            bpy.data.meshes.remove(mesh)
+
+
+def build_display(source, spheres, edges, triangles, boundary=None):
+    """(Re)builds the display of `source` for one level.
+
+    spheres: (k, 4) float centres and radii; edges: (e, 2) and triangles: (t, 3) sphere indices;
+    boundary: None or (vertices (n, 3), triangles (m, 3)) of the interpolated surface.
+    Parts with nothing to show (no edges, say) are left out. Returns the collection."""
+    collection = _display_collection(source)
+    _remove_parts(collection)
+    spheres = np.asarray(spheres, dtype=np.float64).reshape(-1, 4)
+    edges = np.asarray(edges, dtype=np.int32).reshape(-1, 2)
+    triangles = np.asarray(triangles, dtype=np.int32).reshape(-1, 3)
+    name = source.name
+    parts = [("spheres", mesh_arrays.new_mesh(name + " Spheres", *spheres_geometry(spheres), smooth=True))]
+    if len(edges):
+        parts.append(("edges", mesh_arrays.new_mesh(name + " Edges", *tubes_geometry(spheres, edges), smooth=True)))
+    if len(triangles):
+        parts.append(("triangles", mesh_arrays.new_mesh(name + " Triangles", spheres[:, :3], triangles)))
+    if boundary is not None:
+        parts.append(("boundary", mesh_arrays.new_mesh(name + " Surface", *boundary, smooth=True)))
+    for part, mesh in parts:
+        _add_part(collection, source, part, mesh)
+    apply_visibility(source.sphere_meshes)
+    return collection
+
+
+def apply_visibility(settings):
+    """Shows or hides each display part as the settings' toggles say."""
+    collection = settings.display
+    if collection is None:
+        return
+    for obj in collection.objects:
+        hidden = not getattr(settings, VISIBILITY_SETTING[obj[DISPLAY_PART]])
+        obj.hide_viewport = hidden
+        obj.hide_render = hidden

@@ -1,0 +1,328 @@
+"""The operators of CONTRACT.md (approximate, build_rig, set_level) and the panel's others.
+
+Each checks its inputs first and reports an error with {'CANCELLED'} before changing anything;
+native errors (ValueError from bad input) become reports. All are undoable: the data they
+change is Blender data, and the hierarchy's bytes follow undo (session_state.py).
+"""
+import threading
+
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
+from bpy_extras.io_utils import ExportHelper
+
+from . import _spheremesh, display_builder, export, mesh_arrays, rig_builder, session_state
+from .display_builder import SOURCE_PROPERTY
+
+
+def source_object(context):
+    """The mesh a session belongs to: the active object, or the mesh of the active handle,
+    rig or display part."""
+    obj = context.active_object
+    if obj is not None and obj.get(SOURCE_PROPERTY) is not None:
+        return obj[SOURCE_PROPERTY]
+    return obj
+
+
+def mesh_problem(obj):
+    """Why `obj` cannot be approximated, or None if it can."""
+    if obj is None:
+        return "No active object: select a mesh object"
+    if obj.type != "MESH":
+        return f"'{obj.name}' is {obj.type.lower()}, not a mesh: select a mesh object"
+    if len(obj.data.polygons) == 0:
+        return f"Mesh '{obj.name}' has no faces to approximate"
+    return None
+
+
+def _level_arrays(level):
+    return level.spheres, level.edges, level.triangles
+
+
+def show_level(source, session, sphere_count):
+    """Displays the level with `sphere_count` spheres and makes it the current level."""
+    level = session.hierarchy.level(sphere_count)
+    settings = source.sphere_meshes
+    boundary = _spheremesh.boundary_mesh(level.spheres, level.edges, level.triangles,
+                                         settings.boundary_resolution)
+    display_builder.build_display(source, *_level_arrays(level), boundary=boundary)
+    settings.current_level = sphere_count
+    settings["level_target"] = sphere_count
+
+
+def rig_level(source, session):
+    """Builds the rig of the current level with weights from the session's (cached) solver."""
+    settings = source.sphere_meshes
+    level = session.hierarchy.level(settings.current_level)
+    solver = session_state.skinning_solver(source, session)
+    influences = solver.weights(level, max_influences=settings.max_influences)
+    rig_builder.build_rig(source, *_level_arrays(level), influences.indices, influences.weights)
+
+
+class _SessionOperator:
+    """Poll shared by the operators that work on an object's sphere-mesh session."""
+
+    @classmethod
+    def poll(cls, context):
+        if context.mode != "OBJECT":
+            cls.poll_message_set("Switch to Object mode")
+            return False
+        source = source_object(context)
+        if source is None or source.type != "MESH":
+            cls.poll_message_set("Select a mesh object")
+            return False
+        return True
+
+    def session(self, context):
+        """(source, session) or (source, None) after reporting that there is no session."""
+        source = source_object(context)
+        session = session_state.session_of(source)
+        if session is None:
+            self.report({"ERROR"}, f"'{source.name}' has no sphere-mesh yet: press Compute first")
+        return source, session
+
+
+class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
+    """Compute the sphere-mesh of the active mesh and its whole hierarchy of levels"""
+    bl_idname = "sphere_meshes.approximate"
+    bl_label = "Compute Sphere-Mesh"
+    bl_options = {"REGISTER", "UNDO"}
+
+    spheres: IntProperty(name="Spheres", default=50, min=1)
+    sigma: FloatProperty(name="σ", default=1.0, min=0.0)
+    enrichment: FloatProperty(name="Enrichment", default=0.0, min=0.0, max=1.0)
+
+    @classmethod
+    def poll(cls, context):
+        # Any object may be active: execute then says why it is not usable.
+        if context.mode != "OBJECT":
+            cls.poll_message_set("Switch to Object mode")
+            return False
+        return True
+
+    def _inputs(self, context):
+        """(source, vertices, triangles) or None after reporting what is wrong."""
+        source = source_object(context)
+        problem = mesh_problem(source)
+        if problem is None and self.spheres > len(source.data.vertices):
+            problem = (f"{self.spheres} spheres asked but '{source.name}' has only "
+                       f"{len(source.data.vertices)} vertices")
+        if problem:
+            self.report({"ERROR"}, problem)
+            return None
+        return source, mesh_arrays.vertex_positions(source.data), mesh_arrays.triangles(source.data)
+
+    def _finish(self, source, hierarchy):
+        if not hierarchy.min_spheres <= self.spheres <= hierarchy.max_spheres:
+            self.report({"ERROR"}, f"'{source.name}' can be approximated with {hierarchy.min_spheres} "
+                                   f"to {hierarchy.max_spheres} spheres, not {self.spheres}")
+            return {"CANCELLED"}
+        settings = source.sphere_meshes
+        settings.spheres, settings.sigma, settings.enrichment = self.spheres, self.sigma, self.enrichment
+        rig_builder.remove_rig(source)  # its weights belong to the old hierarchy
+        session_state.start_session(source, hierarchy)
+        show_level(source, session_state.session_of(source), self.spheres)
+        if hierarchy.report:
+            self.report({"INFO"}, hierarchy.report)
+        return {"FINISHED"}
+
+    def execute(self, context):
+        inputs = self._inputs(context)
+        if inputs is None:
+            return {"CANCELLED"}
+        source, vertices, triangles = inputs
+        try:
+            hierarchy = _spheremesh.Hierarchy(vertices, triangles, sigma=self.sigma, enrichment=self.enrichment)
+        except ValueError as error:
+            self.report({"ERROR"}, f"'{source.name}': {error}")
+            return {"CANCELLED"}
+        return self._finish(source, hierarchy)
+
+    # In the UI the build runs in a thread (the engine releases the GIL) while a timer polls
+    # its progress; Esc cancels it. Scripts in `blender -b` take the synchronous execute().
+    def invoke(self, context, event):
+        if bpy.app.background:
+            return self.execute(context)
+        inputs = self._inputs(context)
+        if inputs is None:
+            return {"CANCELLED"}
+        self._source_name = inputs[0].name
+        self._progress = _spheremesh.Progress()
+        self._outcome = {}
+        self._thread = threading.Thread(target=self._build, args=inputs[1:], daemon=True)
+        self._thread.start()
+        window_manager = context.window_manager
+        self._timer = window_manager.event_timer_add(0.1, window=context.window)
+        window_manager.progress_begin(0.0, 1.0)
+        window_manager.modal_handler_add(self)
+        return {"RUNNING_MODAL"}
+
+    def _build(self, vertices, triangles):
+        try:
+            self._outcome["hierarchy"] = _spheremesh.Hierarchy(
+                vertices, triangles, sigma=self.sigma, enrichment=self.enrichment, progress=self._progress)
+        except (ValueError, _spheremesh.Cancelled) as error:
+            self._outcome["error"] = error
+
+    def modal(self, context, event):
+        if event.type == "ESC":
+            self._progress.cancel()
+        if event.type != "TIMER":
+            return {"RUNNING_MODAL"}
+        fraction = self._progress.fraction
+        context.window_manager.progress_update(fraction)
+        if context.area:
+            context.area.header_text_set(f"Computing sphere-mesh: {fraction:.0%}  (Esc to cancel)")
+        if self._thread.is_alive():
+            return {"RUNNING_MODAL"}
+        self._end_modal(context)
+        source = bpy.data.objects.get(self._source_name)
+        error = self._outcome.get("error")
+        if isinstance(error, _spheremesh.Cancelled):
+            self.report({"INFO"}, "Sphere-mesh computation cancelled")
+            return {"CANCELLED"}
+        if error is not None or source is None:
+            self.report({"ERROR"}, f"'{self._source_name}': {error or 'the object was deleted'}")
+            return {"CANCELLED"}
+        return self._finish(source, self._outcome["hierarchy"])
+
+    def _end_modal(self, context):
+        context.window_manager.event_timer_remove(self._timer)
+        context.window_manager.progress_end()
+        if context.area:
+            context.area.header_text_set(None)
+
+
+class SPHERE_MESHES_OT_build_rig(_SessionOperator, bpy.types.Operator):
+    """Build sphere handles, an armature and skinning weights for the current level"""
+    bl_idname = "sphere_meshes.build_rig"
+    bl_label = "Build Rig"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        source, session = self.session(context)
+        if session is None:
+            return {"CANCELLED"}
+        try:
+            rig_level(source, session)
+        except ValueError as error:
+            self.report({"ERROR"}, f"'{source.name}': {error}")
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+class SPHERE_MESHES_OT_set_level(_SessionOperator, bpy.types.Operator):
+    """Refit the hierarchy to the mesh's current shape and switch to another level of detail"""
+    bl_idname = "sphere_meshes.set_level"
+    bl_label = "Switch Level"
+    bl_options = {"REGISTER", "UNDO"}
+
+    spheres: IntProperty(name="Spheres", default=50, min=1)
+
+    def execute(self, context):
+        source, session = self.session(context)
+        if session is None:
+            return {"CANCELLED"}
+        hierarchy = session.hierarchy
+        if not hierarchy.min_spheres <= self.spheres <= hierarchy.max_spheres:
+            self.report({"ERROR"}, f"Levels of '{source.name}' have {hierarchy.min_spheres} to "
+                                   f"{hierarchy.max_spheres} spheres, not {self.spheres}")
+            return {"CANCELLED"}
+        rigged = source.sphere_meshes.rig is not None
+        shape = rig_deformed_positions(context, source) if rigged else mesh_arrays.vertex_positions(source.data)
+        try:
+            hierarchy.refit(shape)
+        except ValueError as error:
+            self.report({"ERROR"}, f"'{source.name}': {error}")
+            return {"CANCELLED"}
+        session_state.store_hierarchy(source, session)
+        if rigged:
+            # The posed shape becomes the rest shape of the new level's rig: nothing moves.
+            rig_builder.remove_rig(source)
+            mesh_arrays.set_vertex_positions(source.data, shape)
+        show_level(source, session, self.spheres)
+        if rigged:
+            rig_level(source, session)
+        return {"FINISHED"}
+
+
+def rig_deformed_positions(context, source):
+    """The mesh's vertices as the rig poses them, other modifiers left out (their effect must
+    not be baked into the rest shape)."""
+    others = [m for m in source.modifiers if m.name != rig_builder.MODIFIER_NAME and m.show_viewport]
+    for modifier in others:
+        modifier.show_viewport = False
+    try:
+        return mesh_arrays.deformed_positions(source, context.evaluated_depsgraph_get())
+    finally:
+        for modifier in others:
+            modifier.show_viewport = True
+
+
+class SPHERE_MESHES_OT_remove_display(_SessionOperator, bpy.types.Operator):
+    """Delete the objects that show the sphere-mesh (the session and the rig stay)"""
+    bl_idname = "sphere_meshes.remove_display"
+    bl_label = "Remove Display"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        source = source_object(context)
+        if source.sphere_meshes.display is None:
+            self.report({"ERROR"}, f"'{source.name}' has no sphere-mesh display")
+            return {"CANCELLED"}
+        display_builder.remove_display(source)
+        return {"FINISHED"}
+
+
+class SPHERE_MESHES_OT_remove_rig(_SessionOperator, bpy.types.Operator):
+    """Delete the rig, its handles, vertex groups and modifier (the mesh returns to rest)"""
+    bl_idname = "sphere_meshes.remove_rig"
+    bl_label = "Remove Rig"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        source = source_object(context)
+        if source.sphere_meshes.rig is None:
+            self.report({"ERROR"}, f"'{source.name}' has no rig")
+            return {"CANCELLED"}
+        rig_builder.remove_rig(source)
+        return {"FINISHED"}
+
+
+class SPHERE_MESHES_OT_export(_SessionOperator, bpy.types.Operator, ExportHelper):
+    """Export the mesh and its rig (deform bones only, one root) to glTF or FBX"""
+    bl_idname = "sphere_meshes.export"
+    bl_label = "Export Rig"
+    bl_options = {"REGISTER"}
+
+    filename_ext = ""
+    filter_glob: StringProperty(default="*.glb;*.gltf;*.fbx", options={"HIDDEN"})
+    file_format: EnumProperty(name="Format", items=(("GLTF", "glTF", "glTF 2.0 (.glb/.gltf)"),
+                                                     ("FBX", "FBX", "Autodesk FBX (.fbx)")))
+    limit_influences: BoolProperty(name="Limit to 4 Influences",
+                                   description="At most four influences per vertex, normalised",
+                                   default=True)
+
+    def invoke(self, context, event):
+        self.filepath = export.with_extension(bpy.path.clean_name(source_object(context).name), self.file_format)
+        context.window_manager.fileselect_add(self)
+        return {"RUNNING_MODAL"}
+
+    def execute(self, context):
+        source = source_object(context)
+        if source.sphere_meshes.rig is None:
+            self.report({"ERROR"}, f"'{source.name}' has no rig to export: press Build Rig first")
+            return {"CANCELLED"}
+        filepath = export.with_extension(self.filepath, self.file_format)
+        export.export_rig(context, source, filepath, self.file_format, self.limit_influences)
+        self.report({"INFO"}, f"Exported '{source.name}' to {filepath}")
+        return {"FINISHED"}
+
+
+classes = (
+    SPHERE_MESHES_OT_approximate,
+    SPHERE_MESHES_OT_build_rig,
+    SPHERE_MESHES_OT_set_level,
+    SPHERE_MESHES_OT_remove_display,
+    SPHERE_MESHES_OT_remove_rig,
+    SPHERE_MESHES_OT_export,
+)

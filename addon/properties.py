@@ -1,0 +1,70 @@
+"""Per-object settings of a sphere-mesh session, saved with the .blend.
+
+The hierarchy itself is stored next to these as a bytes custom property (session_state.py);
+this group holds what the artist chose and which level is shown.
+"""
+import bpy
+from bpy.props import BoolProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
+
+from . import display_builder
+
+
+def _clamp_level(settings, value):
+    if settings.max_spheres == 0:
+        return value
+    return max(settings.min_spheres, min(settings.max_spheres, value))
+
+
+def _get_level_target(settings):
+    return _clamp_level(settings, settings.get("level_target", settings.current_level))
+
+
+def _set_level_target(settings, value):
+    settings["level_target"] = _clamp_level(settings, value)
+
+
+def _update_visibility(settings, context):
+    display_builder.apply_visibility(settings)
+
+
+class SphereMeshSettings(bpy.types.PropertyGroup):
+    # What to compute.
+    spheres: IntProperty(name="Spheres", description="Number of spheres of the approximation",
+                         default=50, min=1, soft_max=500)
+    sigma: FloatProperty(name="σ", description="Importance of curvature (paper §3.2); 0 = area only",
+                         default=1.0, min=0.0, soft_max=10.0)
+    enrichment: FloatProperty(name="Enrichment",
+                              description="Neighbourhood enrichment distance, as a fraction of the "
+                                          "bounding-box diagonal (0 = off)",
+                              default=0.0, min=0.0, max=1.0, precision=3)
+    max_influences: IntProperty(name="Max Influences",
+                                description="Control primitives per vertex in the rig's weights",
+                                default=4, min=1, max=16)
+    boundary_resolution: IntProperty(name="Boundary Resolution",
+                                     description="Subdivision of the interpolated surface display",
+                                     default=16, min=4, max=64)
+
+    # The session's state: written by the operators, shown read-only.
+    session_key: StringProperty(name="Session", description="Identifies the stored hierarchy")
+    revision: IntProperty(name="Revision", description="Bumped whenever the stored hierarchy changes")
+    min_spheres: IntProperty(name="Fewest Spheres")
+    max_spheres: IntProperty(name="Most Spheres")
+    current_level: IntProperty(name="Current Level", description="Spheres of the level shown (0 = none)")
+    level_target: IntProperty(name="Level", description="Spheres of the level to switch to",
+                              get=_get_level_target, set=_set_level_target)
+    display: PointerProperty(name="Display", type=bpy.types.Collection)
+    rig: PointerProperty(name="Rig", type=bpy.types.Object)
+
+    # What the display shows.
+    show_spheres: BoolProperty(name="Spheres", default=True, update=_update_visibility)
+    show_edges: BoolProperty(name="Edges", default=True, update=_update_visibility)
+    show_triangles: BoolProperty(name="Triangles", default=True, update=_update_visibility)
+    show_boundary: BoolProperty(name="Surface", default=False, update=_update_visibility)
+
+
+def register_object_settings():
+    bpy.types.Object.sphere_meshes = PointerProperty(type=SphereMeshSettings)
+
+
+def unregister_object_settings():
+    del bpy.types.Object.sphere_meshes

@@ -1,0 +1,87 @@
+"""The native hierarchy of each sphere-mesh session, cached in memory and saved in the .blend.
+
+The object's settings hold a session key and a revision; the hierarchy's bytes sit in the
+object's custom property HIERARCHY_PROPERTY. The in-memory cache is trusted only while its
+revision matches the object's, so undo, redo and reopening a file all fall back to the saved
+bytes. The skinning solver is factored once per session and survives revisions (its matrix
+depends only on the mesh it was made from, never on the level).
+"""
+import uuid
+
+import bpy
+from bpy.app.handlers import persistent
+
+from . import _spheremesh, mesh_arrays
+
+HIERARCHY_PROPERTY = "sphere_meshes_hierarchy"
+
+
+class Session:
+    def __init__(self, revision, hierarchy):
+        self.revision = revision
+        self.hierarchy = hierarchy
+        self.skinning_solver = None
+
+
+_sessions = {}  # session key -> Session
+
+
+def has_session(obj):
+    return bool(obj.sphere_meshes.session_key) and HIERARCHY_PROPERTY in obj
+
+
+def session_of(obj):
+    """The object's Session, restored from the .blend if the cache is stale; None if it has none."""
+    if not has_session(obj):
+        return None
+    settings = obj.sphere_meshes
+    session = _sessions.get(settings.session_key)
+    if session is None or session.revision != settings.revision:
+        hierarchy = _spheremesh.Hierarchy.from_bytes(bytes(obj[HIERARCHY_PROPERTY]))
+        kept_solver = session.skinning_solver if session else None
+        session = Session(settings.revision, hierarchy)
+        session.skinning_solver = kept_solver
+        _sessions[settings.session_key] = session
+    return session
+
+
+def start_session(obj, hierarchy):
+    """Makes `hierarchy` the object's new session (a fresh key: nothing of an older one is kept)."""
+    settings = obj.sphere_meshes
+    settings.session_key = uuid.uuid4().hex
+    settings.revision = 1
+    settings.min_spheres = hierarchy.min_spheres
+    settings.max_spheres = hierarchy.max_spheres
+    obj[HIERARCHY_PROPERTY] = hierarchy.to_bytes()
+    _sessions[settings.session_key] = Session(settings.revision, hierarchy)
+
+
+def store_hierarchy(obj, session):
+    """Saves the session's hierarchy after it changed in place (e.g. a refit)."""
+    settings = obj.sphere_meshes
+    settings.revision += 1
+    session.revision = settings.revision
+    obj[HIERARCHY_PROPERTY] = session.hierarchy.to_bytes()
+
+
+def skinning_solver(obj, session):
+    """The session's solver, factored on first use from the mesh as it is then."""
+    if session.skinning_solver is None:
+        session.skinning_solver = _spheremesh.SkinningSolver(
+            mesh_arrays.vertex_positions(obj.data), mesh_arrays.triangles(obj.data))
+    return session.skinning_solver
+
+
+@persistent
+def _forget_sessions(_):
+    # Another file: its objects may reuse names and keys, so only the saved bytes are trusted.
+    _sessions.clear()
+
+
+def register_handlers():
+    bpy.app.handlers.load_post.append(_forget_sessions)
+
+
+def unregister_handlers():
+    bpy.app.handlers.load_post.remove(_forget_sessions)
+    _sessions.clear()
