@@ -44,7 +44,7 @@ def _influences_limited(context, source, limit):
     source.name = original_name + ".exporting"
     stand_in.name = original_name
     try:
-        with context.temp_override(active_object=stand_in, object=stand_in, selected_objects=[stand_in]):
+        with _selected_only(context, [stand_in]):  # the vertex-group operators act on the active object
             bpy.ops.object.vertex_group_limit_total(group_select_mode="ALL", limit=limit)
             bpy.ops.object.vertex_group_normalize_all(group_select_mode="ALL", lock_active=False)
         yield stand_in

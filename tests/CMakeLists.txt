@@ -17,3 +17,19 @@ gtest_discover_tests(spheremesh_tests DISCOVERY_TIMEOUT 60
 add_test(NAME fetch_real_meshes
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fetch_meshes.py --dir ${SPHEREMESH_MESH_DIR})
 set_tests_properties(fetch_real_meshes PROPERTIES FIXTURES_SETUP real_meshes)
+
+# The add-on's headless tests: every tests/addon/test_*.py runs in `blender -b` with the staged
+# add-on enabled (added by the add-on's owner; skipped when Blender or the module is not built).
+find_program(BLENDER_EXECUTABLE blender)
+if(SPHEREMESH_BUILD_PYTHON AND BLENDER_EXECUTABLE)
+  file(GLOB SPHEREMESH_ADDON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/addon/test_*.py)
+  foreach(test_script ${SPHEREMESH_ADDON_TESTS})
+    get_filename_component(test_name ${test_script} NAME_WE)
+    add_test(NAME addon_${test_name}
+      COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --addons sphere_meshes
+              --python-exit-code 1 --python ${test_script})
+    set_tests_properties(addon_${test_name} PROPERTIES
+      ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/blender;SPHEREMESH_MESH_DIR=${SPHEREMESH_MESH_DIR}"
+      TIMEOUT 300)
+  endforeach()
+endif()

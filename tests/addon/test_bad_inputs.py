@@ -1,0 +1,69 @@
+"""Bad inputs give reports (RuntimeError in a script), change nothing and never crash Blender."""
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+import blender_scene  # noqa: E402
+import bpy  # noqa: E402
+
+blender_scene.require_addon()
+blender_scene.empty_scene()
+
+
+def fails(operator, expected_words, **arguments):
+    """Runs `operator`, asserting it raises RuntimeError mentioning expected_words and leaves
+    the objects as they were."""
+    objects_before = sorted(obj.name for obj in bpy.data.objects)
+    try:
+        operator(**arguments)
+    except RuntimeError as error:
+        message = str(error).lower()
+        assert all(word in message for word in expected_words), (expected_words, message)
+    else:
+        raise AssertionError(f"{operator.idname()} {arguments} did not fail")
+    assert sorted(obj.name for obj in bpy.data.objects) == objects_before
+
+
+ops = bpy.ops.sphere_meshes
+
+# No active object at all.
+bpy.context.view_layer.objects.active = None
+fails(ops.approximate, ["select a mesh"], spheres=10)
+fails(ops.build_rig, ["mesh"])
+fails(ops.set_level, ["mesh"], spheres=10)
+
+# An active object that is not a mesh.
+camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
+bpy.context.scene.collection.objects.link(camera)
+blender_scene.make_active(camera)
+fails(ops.approximate, ["camera", "not a mesh"], spheres=10)
+
+# Empty meshes: nothing at all, or points and edges without faces.
+blender_scene.add_mesh_object("Empty", [], [])
+fails(ops.approximate, ["no faces"], spheres=10)
+wire = bpy.data.meshes.new("Wire")
+wire.from_pydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1), (1, 2)], [])
+wire_object = bpy.data.objects.new("Wire", wire)
+bpy.context.scene.collection.objects.link(wire_object)
+blender_scene.make_active(wire_object)
+fails(ops.approximate, ["no faces"], spheres=2)
+
+# More spheres than vertices; then levels outside the hierarchy, and no session yet.
+bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=2)
+ico = bpy.context.active_object
+fails(ops.approximate, ["42 vertices"], spheres=43)
+fails(ops.build_rig, ["compute"])
+fails(ops.set_level, ["compute"], spheres=10)
+fails(ops.export, ["rig"], filepath="/tmp/never.glb", file_format="GLTF")
+assert ops.approximate(spheres=10) == {"FINISHED"}
+settings = ico.sphere_meshes
+fails(ops.set_level, ["not 43"], spheres=43)
+assert settings.current_level == 10
+fails(ops.export, ["build rig"], filepath="/tmp/never.glb", file_format="GLTF")
+fails(ops.remove_rig, ["no rig"])
+
+# Edit mode is not a state to build objects in.
+bpy.ops.object.mode_set(mode="EDIT")
+fails(ops.approximate, ["object mode"], spheres=10)
+bpy.ops.object.mode_set(mode="OBJECT")
+print("test_bad_inputs: OK")

@@ -1,0 +1,69 @@
+"""Export the rig to glTF and FBX, re-import each, and find the skin intact: one root, the
+deform bones as joints, their vertex groups, at most 4 normalised influences per vertex."""
+import pathlib
+import re
+import sys
+import tempfile
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+import blender_scene  # noqa: E402
+import bpy  # noqa: E402
+import numpy as np  # noqa: E402
+
+PRIMITIVE = re.compile(r"^(sphere|edge|triangle)\.\d+$")
+
+blender_scene.require_addon()
+# Debian's Blender 3.4 glTF importer still uses np.bool, which numpy 1.24 removed.
+np.bool = bool
+
+
+def rigged_elephant():
+    blender_scene.empty_scene()
+    elephant = blender_scene.load_mesh(blender_scene.BUNDLED_ELEPHANT)
+    elephant.sphere_meshes.max_influences = 6  # more than 4: the export must limit them
+    assert bpy.ops.sphere_meshes.approximate(spheres=20) == {"FINISHED"}
+    assert bpy.ops.sphere_meshes.build_rig() == {"FINISHED"}
+    rig = elephant.sphere_meshes.rig
+    primitives = sorted(bone.name for bone in rig.data.bones if PRIMITIVE.match(bone.name))
+    return elephant, primitives, blender_scene.evaluated_positions(elephant)
+
+
+def check_imported_skin(primitives, rest, label):
+    meshes = [obj for obj in bpy.data.objects if obj.type == "MESH"]
+    armatures = [obj for obj in bpy.data.objects if obj.type == "ARMATURE"]
+    assert len(meshes) == 1 and len(armatures) == 1, (label, [o.name for o in bpy.data.objects])
+    mesh, armature = meshes[0], armatures[0]
+    roots = [bone.name for bone in armature.data.bones if bone.parent is None]
+    assert len(roots) == 1, (label, roots)
+    joints = sorted(bone.name for bone in armature.data.bones if PRIMITIVE.match(bone.name))
+    assert joints == primitives, (label, len(joints), len(primitives))
+    assert any(m.type == "ARMATURE" and m.object == armature for m in mesh.modifiers), label
+    skinned_groups = sorted(g.name for g in mesh.vertex_groups if PRIMITIVE.match(g.name))
+    # FBX keeps only groups that still weigh something after the limit to 4; every sphere does.
+    spheres = {name for name in primitives if name.startswith("sphere.")}
+    assert spheres <= set(skinned_groups) <= set(primitives), (label, skinned_groups)
+    weights = blender_scene.vertex_group_weights(mesh)
+    assert np.allclose(weights.sum(axis=1), 1.0, atol=2e-3), (label, weights.sum(axis=1).min())
+    assert ((weights > 0).sum(axis=1) <= 4).all(), label
+    # The skinned mesh at rest covers the same box (importers may change axes and vertex order).
+    imported = blender_scene.evaluated_positions(mesh)
+    extent = np.sort(np.ptp(imported, axis=0))
+    assert np.allclose(extent, np.sort(np.ptp(rest, axis=0)), rtol=1e-3), (label, extent)
+
+
+with tempfile.TemporaryDirectory() as folder:
+    for file_format, name in (("GLTF", "elephant.glb"), ("FBX", "elephant.fbx")):
+        elephant, primitives, rest = rigged_elephant()
+        path = str(pathlib.Path(folder) / name)
+        assert bpy.ops.sphere_meshes.export(filepath=path, file_format=file_format) == {"FINISHED"}
+        assert pathlib.Path(path).stat().st_size > 0
+        # Limiting happened on a stand-in: the scene's mesh keeps its 6 influences and its name.
+        assert bpy.data.objects["elephant"] == elephant and "elephant.exporting" not in bpy.data.objects
+        assert (blender_scene.vertex_group_weights(elephant) > 0).sum(axis=1).max() > 4
+        blender_scene.empty_scene()
+        if file_format == "GLTF":
+            bpy.ops.import_scene.gltf(filepath=path)
+        else:
+            bpy.ops.import_scene.fbx(filepath=path)
+        check_imported_skin(primitives, rest, file_format)
+print("test_export: OK")
