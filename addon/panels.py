@@ -33,8 +33,8 @@ class SPHERE_MESHES_PT_main(bpy.types.Panel):
             return
 
         box = layout.box()
-        box.label(text=f"Level: {settings.current_level} spheres "
-                       f"(hierarchy {settings.min_spheres}–{settings.max_spheres})")
+        box.label(text=f"Showing {settings.current_level} spheres", icon="MESH_UVSPHERE")
+        box.label(text=f"Levels: {settings.min_spheres}–{settings.max_spheres:,} spheres")
         row = box.row(align=True)
         row.prop(settings, "level_target", slider=True)
         switch = row.operator(operators.SPHERE_MESHES_OT_set_level.bl_idname, text="", icon="FILE_REFRESH")
@@ -48,7 +48,7 @@ class SPHERE_MESHES_PT_main(bpy.types.Panel):
 
         display = layout.box()
         display.label(text="Display")
-        toggles = display.row(align=True)
+        toggles = display.grid_flow(columns=2, even_columns=True, align=True)
         for name in ("show_spheres", "show_edges", "show_triangles", "show_boundary"):
             toggles.prop(settings, name, toggle=True)
         if settings.display is not None:

@@ -1,0 +1,77 @@
+"""Screenshot of the add-on's N-panel in a real Blender window (run under Xvfb), for docs/.
+
+    BLENDER_USER_SCRIPTS=$PWD/build/blender xvfb-run -a -s "-screen 0 1600x1000x24" \
+        blender --factory-startup --enable-event-simulate --window-geometry 0 0 1600 1000 \
+        --addons sphere_meshes --python tools/addon_panel_screenshot.py -- docs/panel.png
+
+Rigs the bundled elephant, opens the sidebar on the "Sphere Meshes" tab (simulated Ctrl+Wheel:
+Blender 3.4 has no API to pick a tab), saves the screenshot and quits.
+"""
+import math
+import pathlib
+import sys
+
+REPOSITORY = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPOSITORY / "tests" / "addon"))
+import blender_scene  # noqa: E402
+import bpy  # noqa: E402
+
+OUTPUT = pathlib.Path(sys.argv[sys.argv.index("--") + 1] if "--" in sys.argv else REPOSITORY / "docs" / "panel.png")
+TAB = "Sphere Meshes"
+
+
+def rigged_elephant():
+    blender_scene.require_addon()
+    blender_scene.empty_scene()
+    elephant = blender_scene.load_mesh(blender_scene.BUNDLED_ELEPHANT, name="elephant")
+    elephant.rotation_euler.x = math.pi / 2
+    bpy.ops.sphere_meshes.approximate(spheres=45)
+    bpy.ops.sphere_meshes.build_rig()
+    blender_scene.make_active(elephant)
+
+
+def view3d():
+    window = bpy.context.window_manager.windows[0]
+    area = next(a for a in window.screen.areas if a.type == "VIEW_3D")
+    sidebar = next(r for r in area.regions if r.type == "UI")
+    return window, area, sidebar
+
+
+def open_sidebar():
+    window, area, _ = view3d()
+    space = area.spaces.active
+    space.show_region_ui = True
+    space.shading.color_type = "MATERIAL"
+    with bpy.context.temp_override(window=window, area=area,
+                                   region=next(r for r in area.regions if r.type == "WINDOW")):
+        bpy.ops.view3d.view_axis(type="FRONT")
+        bpy.ops.view3d.view_selected()
+    return 1.0
+
+
+def next_tab():
+    """Ctrl+Wheel-down over the sidebar: the next tab (Item, Tool, View, then ours). Ctrl is
+    pressed and released around each step, as a user would, or Blender takes one step only."""
+    window, _, sidebar = view3d()
+    x, y = sidebar.x + sidebar.width // 2, sidebar.y + sidebar.height // 2
+    window.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+    window.event_simulate(type="LEFT_CTRL", value="PRESS", x=x, y=y)
+    window.event_simulate(type="WHEELDOWNMOUSE", value="PRESS", x=x, y=y, ctrl=True)
+    window.event_simulate(type="LEFT_CTRL", value="RELEASE", x=x, y=y)
+
+
+def screenshot():
+    window, area, _ = view3d()
+    OUTPUT.parent.mkdir(parents=True, exist_ok=True)
+    with bpy.context.temp_override(window=window, area=area):
+        bpy.ops.screen.screenshot(filepath=str(OUTPUT))
+    print(f"addon_panel_screenshot: wrote {OUTPUT}")
+    bpy.ops.wm.quit_blender()
+
+
+bpy.context.preferences.view.show_splash = False  # read after start-up scripts have run
+rigged_elephant()
+bpy.app.timers.register(open_sidebar, first_interval=1.0)
+for step in range(3):
+    bpy.app.timers.register(next_tab, first_interval=2.0 + 0.5 * step)
+bpy.app.timers.register(screenshot, first_interval=4.0)
