@@ -24,3 +24,14 @@ add_custom_target(sphere_meshes_addon ALL
   DEPENDS ${SPHEREMESH_ADDON_FILES} ${PROJECT_SOURCE_DIR}/blender_manifest.toml
   COMMENT "Staging the Blender add-on in ${SPHEREMESH_ADDON_DIR}")
 add_dependencies(_spheremesh sphere_meshes_addon)
+
+# `cmake --build build --target sphere_meshes_zip` packs the staged add-on for Preferences →
+# Install (Blender 3.4, a legacy add-on) and Install from Disk (4.2+, an extension: the
+# manifest is inside). Compiled caches are left out.
+set(SPHEREMESH_ADDON_ZIP ${PROJECT_BINARY_DIR}/sphere_meshes-${PROJECT_VERSION}.zip)
+add_custom_target(sphere_meshes_zip
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${SPHEREMESH_ADDON_DIR}/__pycache__
+  COMMAND ${CMAKE_COMMAND} -E tar cf ${SPHEREMESH_ADDON_ZIP} --format=zip sphere_meshes
+  WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/blender/addons
+  DEPENDS _spheremesh
+  COMMENT "Packing the add-on into ${SPHEREMESH_ADDON_ZIP}")
