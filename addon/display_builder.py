@@ -49,7 +49,7 @@ def material(part):
 def _unit_icosphere():
     sphere = bmesh.new()
     try:
-        bmesh.ops.create_icosphere(sphere, subdivisions=2, radius=1.0)
+        bmesh.ops.create_icosphere(sphere, subdivisions=3, radius=1.0)
         vertices = np.array([v.co for v in sphere.verts], dtype=np.float64)
         triangles = np.array([[v.index for v in f.verts] for f in sphere.faces], dtype=np.int32)
     finally:

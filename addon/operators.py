@@ -42,8 +42,10 @@ def show_level(source, session, sphere_count):
     """Displays the level with `sphere_count` spheres and makes it the current level."""
     level = session.hierarchy.level(sphere_count)
     settings = source.sphere_meshes
-    boundary = _spheremesh.boundary_mesh(level.spheres, level.edges, level.triangles,
-                                         settings.boundary_resolution)
+    boundary = None
+    if hasattr(_spheremesh, "boundary_mesh"):  # bound by the geometry work, not yet on main
+        boundary = _spheremesh.boundary_mesh(level.spheres, level.edges, level.triangles,
+                                             settings.boundary_resolution)
     display_builder.build_display(source, *_level_arrays(level), boundary=boundary)
     settings.current_level = sphere_count
     settings["level_target"] = sphere_count

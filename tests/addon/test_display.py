@@ -22,9 +22,9 @@ parts = {obj["sphere_meshes_display"]: obj for obj in collection.objects}
 assert {"spheres", "triangles"} <= set(parts), parts.keys()
 assert all(obj.parent == elephant for obj in parts.values())
 
-# 40 icospheres, each inside the mesh's bounding box give or take its radius.
+# 40 icospheres (162 vertices each), inside the mesh's bounding box give or take a radius.
 sphere_vertices = np.array([v.co for v in parts["spheres"].data.vertices])
-assert len(sphere_vertices) == 40 * 42
+assert len(sphere_vertices) == 40 * 162
 mesh_positions = blender_scene.evaluated_positions(elephant)
 slack = blender_scene.bounding_box_diagonal(mesh_positions) * 0.25
 assert (sphere_vertices.min(axis=0) > mesh_positions.min(axis=0) - slack).all()
@@ -41,7 +41,7 @@ assert not parts["spheres"].hide_viewport
 # A level switch rebuilds the display in the same collection.
 assert bpy.ops.sphere_meshes.set_level(spheres=20) == {"FINISHED"}
 spheres_part = next(obj for obj in collection.objects if obj["sphere_meshes_display"] == "spheres")
-assert len(spheres_part.data.vertices) == 20 * 42 and settings.current_level == 20
+assert len(spheres_part.data.vertices) == 20 * 162 and settings.current_level == 20
 
 assert bpy.ops.sphere_meshes.remove_display() == {"FINISHED"}
 assert settings.display is None and not any(o.get("sphere_meshes_display") for o in bpy.data.objects)
