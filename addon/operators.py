@@ -148,6 +148,7 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         if inputs is None:
             return {"CANCELLED"}
         self._source_name = inputs[0].name
+        self._area = context.area  # modal() runs from timer events, which carry no area
         self._progress = _spheremesh.Progress()
         self._outcome = {}
         self._thread = threading.Thread(target=self._build, args=inputs[1:], daemon=True)
@@ -172,8 +173,10 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
             return {"RUNNING_MODAL"}
         fraction = self._progress.fraction
         context.window_manager.progress_update(fraction)
-        if context.area:
-            context.area.header_text_set(f"Computing sphere-mesh: {fraction:.0%}  (Esc to cancel)")
+        message = f"Computing the sphere-mesh of '{self._source_name}': {fraction:.0%}  (Esc to cancel)"
+        context.workspace.status_text_set(message)
+        if self._area:
+            self._area.header_text_set(message)
         if self._thread.is_alive():
             return {"RUNNING_MODAL"}
         self._end_modal(context)
@@ -190,8 +193,9 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
     def _end_modal(self, context):
         context.window_manager.event_timer_remove(self._timer)
         context.window_manager.progress_end()
-        if context.area:
-            context.area.header_text_set(None)
+        context.workspace.status_text_set(None)
+        if self._area:
+            self._area.header_text_set(None)
 
 
 class SPHERE_MESHES_OT_build_rig(_SessionOperator, bpy.types.Operator):
