@@ -7,6 +7,7 @@ change is Blender data, and the hierarchy's bytes follow undo (session_state.py)
 import threading
 
 import bpy
+import numpy as np
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper
 
@@ -54,10 +55,21 @@ def show_level(source, session, sphere_count):
 def rig_level(source, session):
     """Builds the rig of the current level with weights from the session's (cached) solver."""
     settings = source.sphere_meshes
-    level = session.hierarchy.level(settings.current_level)
-    solver = session_state.skinning_solver(source, session)
-    influences = solver.weights(level, max_influences=settings.max_influences)
-    rig_builder.build_rig(source, *_level_arrays(level), influences.indices, influences.weights)
+    hierarchy = session.hierarchy
+    level = hierarchy.level(settings.current_level)
+    solver = session_state.skinning_solver(session)
+    primitives, weights = solver.weights(level.spheres, level.edges, level.triangles,
+                                         level.prepared_vertex_sphere, hierarchy.prepared_vertices,
+                                         max_influences=settings.max_influences)
+    # The engine works on the prepared (welded, cleaned) mesh: each Blender vertex takes its
+    # prepared vertex's weights; vertices the engine dropped (unreferenced) get none.
+    prepared_vertex = hierarchy.prepared_vertex
+    kept = prepared_vertex >= 0
+    vertex_primitives = np.full((len(prepared_vertex), primitives.shape[1]), -1, dtype=np.int32)
+    vertex_weights = np.zeros((len(prepared_vertex), primitives.shape[1]))
+    vertex_primitives[kept] = primitives[prepared_vertex[kept]]
+    vertex_weights[kept] = weights[prepared_vertex[kept]]
+    rig_builder.build_rig(source, *_level_arrays(level), vertex_primitives, vertex_weights)
 
 
 class _SessionOperator:
@@ -236,7 +248,7 @@ class SPHERE_MESHES_OT_set_level(_SessionOperator, bpy.types.Operator):
         rigged = source.sphere_meshes.rig is not None
         shape = rig_deformed_positions(context, source) if rigged else mesh_arrays.vertex_positions(source.data)
         try:
-            hierarchy.refit(shape)
+            _spheremesh.refit(hierarchy, shape)
         except ValueError as error:
             self.report({"ERROR"}, f"'{source.name}': {error}")
             return {"CANCELLED"}

@@ -11,7 +11,7 @@ import uuid
 import bpy
 from bpy.app.handlers import persistent
 
-from . import _spheremesh, mesh_arrays
+from . import _spheremesh
 
 HIERARCHY_PROPERTY = "sphere_meshes_hierarchy"
 
@@ -64,11 +64,12 @@ def store_hierarchy(obj, session):
     obj[HIERARCHY_PROPERTY] = session.hierarchy.to_bytes()
 
 
-def skinning_solver(obj, session):
-    """The session's solver, factored on first use from the mesh as it is then."""
+def skinning_solver(session):
+    """The session's solver, factored on first use on the hierarchy's prepared mesh."""
     if session.skinning_solver is None:
-        session.skinning_solver = _spheremesh.SkinningSolver(
-            mesh_arrays.vertex_positions(obj.data), mesh_arrays.triangles(obj.data))
+        hierarchy = session.hierarchy
+        session.skinning_solver = _spheremesh.SkinningSolver(hierarchy.prepared_vertices,
+                                                             hierarchy.prepared_triangles)
     return session.skinning_solver
 
 

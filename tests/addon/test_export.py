@@ -28,7 +28,15 @@ def rigged_elephant():
     return elephant, primitives, blender_scene.evaluated_positions(elephant)
 
 
-def check_imported_skin(primitives, rest, label):
+def groups_weighing_after_limit(obj, limit=4):
+    """Names of the vertex groups that keep a weight in some vertex's `limit` strongest."""
+    weights = blender_scene.vertex_group_weights(obj)
+    strongest = np.argsort(-weights, axis=1)[:, :limit]
+    kept = np.take_along_axis(weights, strongest, axis=1) > 0
+    return {obj.vertex_groups[int(g)].name for g in np.unique(strongest[kept])}
+
+
+def check_imported_skin(primitives, weighing, rest, label):
     meshes = [obj for obj in bpy.data.objects if obj.type == "MESH"]
     armatures = [obj for obj in bpy.data.objects if obj.type == "ARMATURE"]
     assert len(meshes) == 1 and len(armatures) == 1, (label, [o.name for o in bpy.data.objects])
@@ -38,11 +46,10 @@ def check_imported_skin(primitives, rest, label):
     joints = sorted(bone.name for bone in armature.data.bones if PRIMITIVE.match(bone.name))
     assert joints == primitives, (label, len(joints), len(primitives))
     assert any(m.type == "ARMATURE" and m.object == armature for m in mesh.modifiers), label
-    skinned_groups = sorted(g.name for g in mesh.vertex_groups if PRIMITIVE.match(g.name))
-    # FBX keeps only groups that still weigh something after the limit to 4; every sphere does.
-    spheres = {name for name in primitives if name.startswith("sphere.")}
-    assert spheres <= set(skinned_groups) <= set(primitives), (label, skinned_groups)
     weights = blender_scene.vertex_group_weights(mesh)
+    # The groups that weigh something are those of the 4 strongest influences before export.
+    skinned = {mesh.vertex_groups[int(g)].name for g in np.flatnonzero(weights.max(axis=0) > 0)}
+    assert skinned == weighing, (label, sorted(weighing ^ skinned))
     assert np.allclose(weights.sum(axis=1), 1.0, atol=2e-3), (label, weights.sum(axis=1).min())
     assert ((weights > 0).sum(axis=1) <= 4).all(), label
     # The skinned mesh at rest covers the same box (importers may change axes and vertex order).
@@ -60,10 +67,11 @@ with tempfile.TemporaryDirectory() as folder:
         # Limiting happened on a stand-in: the scene's mesh keeps its 6 influences and its name.
         assert bpy.data.objects["elephant"] == elephant and "elephant.exporting" not in bpy.data.objects
         assert (blender_scene.vertex_group_weights(elephant) > 0).sum(axis=1).max() > 4
+        weighing = groups_weighing_after_limit(elephant)
         blender_scene.empty_scene()
         if file_format == "GLTF":
             bpy.ops.import_scene.gltf(filepath=path)
         else:
             bpy.ops.import_scene.fbx(filepath=path)
-        check_imported_skin(primitives, rest, file_format)
+        check_imported_skin(primitives, weighing, rest, file_format)
 print("test_export: OK")

@@ -43,21 +43,26 @@ for pose_bone in rig.pose.bones:
     assert np.abs(np.array(pose_bone.matrix) - rest_frame).max() < 1e-4 * diagonal, pose_bone.name
 assert np.abs(blender_scene.evaluated_positions(elephant) - rest).max() < 1e-5 * diagonal
 
-# Move one sphere handle up by a fifth of the diagonal.
-moved = handles[len(handles) // 2]
+# Move the sphere handle whose bone weighs most, up by a fifth of the diagonal.
+sphere_groups = [elephant.vertex_groups[f"sphere.{i:03d}"].index for i in range(30)]
+heaviest = int(np.argmax(weights[:, sphere_groups].sum(axis=0)))
+moved = handles[heaviest]
+own_weight = weights[:, sphere_groups[heaviest]]
 centre = np.array(moved.matrix_world.translation)
 offset = 0.2 * diagonal
 moved.location.z += offset
 posed = blender_scene.evaluated_positions(elephant)
 displacement = np.linalg.norm(posed - rest, axis=1)
-distance = np.linalg.norm(rest - centre, axis=1)
-nearest = np.argsort(distance)[:20]
-assert displacement[nearest].mean() > 0.5 * offset, displacement[nearest].mean() / offset
-far = distance > 0.5 * diagonal
+# Near: the vertices the sphere mostly owns move with it, at least as much as its weight says.
+owned = own_weight > 0.5
+assert owned.sum() >= 10 and (displacement[owned] >= 0.99 * own_weight[owned] * offset).mean() > 0.9
+# Far: half a diagonal away nothing moves.
+far = np.linalg.norm(rest - centre, axis=1) > 0.5 * diagonal
 assert far.any() and displacement[far].max() < 0.02 * offset, displacement[far].max() / offset
 
-# Rotating and scaling a handle deform too (its bone copies the whole transform).
+# Scaling a handle swells its region (its bone copies the whole transform).
 moved.location.z -= offset
 moved.scale = (1.5, 1.5, 1.5)
-assert np.linalg.norm(blender_scene.evaluated_positions(elephant) - rest, axis=1)[nearest].mean() > 1e-3 * diagonal
+swollen = np.linalg.norm(blender_scene.evaluated_positions(elephant) - centre, axis=1)
+assert (swollen[owned] > np.linalg.norm(rest - centre, axis=1)[owned]).mean() > 0.9
 print("test_rig: OK")
