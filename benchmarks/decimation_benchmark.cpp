@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "spheremesh/decimation.h"
+#include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/mesh_io.h"
 #include "spheremesh/mesh_preparation.h"
 #include "spheremesh/vertex_quadrics.h"
@@ -89,7 +90,8 @@ int main(int argc, char** argv) {
     const spheremesh::DecimationOptions options;
 
     const double init_ms = best_of(repeat, [&] {
-      const Eigen::VectorXd importance = spheremesh::importance_kernel(mesh, options.sigma);
+      const spheremesh::MeshAdjacency adjacency = spheremesh::mesh_adjacency(mesh);
+      const Eigen::VectorXd importance = spheremesh::importance_kernel(mesh, adjacency, options.sigma);
       const auto quadrics = spheremesh::vertex_quadrics(mesh, importance, options.point_pull);
       const auto widths = spheremesh::vertex_widths(mesh);
     });

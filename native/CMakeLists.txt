@@ -4,7 +4,8 @@ add_library(spheremesh_core STATIC ${SPHEREMESH_CORE_SOURCES})
 target_include_directories(spheremesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(spheremesh_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json)
 target_compile_definitions(spheremesh_core PRIVATE _USE_MATH_DEFINES)
-target_compile_options(spheremesh_core PRIVATE -Wall -Wextra)
+# -fopenmp-simd: the width intervals' min/max loops vectorise without -ffast-math.
+target_compile_options(spheremesh_core PRIVATE -Wall -Wextra -fopenmp-simd)
 # CHOLMOD (SuiteSparse) for the skinning solver's sparse Cholesky; Debian ships no CMake config.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)

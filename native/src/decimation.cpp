@@ -2,28 +2,48 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <string>
 #include <vector>
 
 #include "spheremesh/errors.h"
+#include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_fit.h"
 #include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {
 namespace {
 
-// A candidate pair in the queue. Nodes are never reused (a collapse makes a new node), so an
-// entry is stale exactly when one of its nodes has been merged away: no float comparison.
+// The queue holds at most one entry per node: its cheapest pair when the entry was made. Costs
+// of a node's other pairs are at least that, and pairs with a node made later are covered by
+// the new node's own entry, so a popped entry whose partner has since been merged is a valid
+// lower bound: it is re-scored then (lazily) and pushed again. An entry is current when its
+// stamp matches its node's (version stamps, no float comparison).
+//
+// Re-scoring is cheap: a pair's cost changes only when one of its nodes is merged away, so each
+// node remembers its few cheapest pairs and the cheapest pair with a node made since, and only
+// rescans all its neighbours when all of those are gone.
 struct Candidate {
   double cost;
-  int u, v;
+  int node, partner;
+  unsigned stamp;
   bool operator>(const Candidate& o) const {
     // Ties broken by ids so that the order, and so the hierarchy, is deterministic.
-    return cost != o.cost ? cost > o.cost : (u != o.u ? u > o.u : v > o.v);
+    return cost != o.cost ? cost > o.cost : (node != o.node ? node > o.node : partner > o.partner);
   }
 };
 using CandidateQueue = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>>;
+
+// A node's cheapest pairs at its last scan, sorted, and the cheapest with a node made since.
+struct PairMemory {
+  static constexpr int kKept = 3;
+  double cost[kKept];
+  int partner[kKept];
+  double newer_cost;
+  int newer_partner;
+  bool flips_skipped;  // the scan left out pairs that flipped then: the list is not complete
+};
 
 Normalization normalization_of(const Vertices& vertices) {
   Normalization n;
@@ -38,8 +58,8 @@ Normalization normalization_of(const Vertices& vertices) {
 // Everything the collapse loop touches, sized once for all 2n - 1 possible nodes.
 class Decimator {
  public:
-  Decimator(const TriangleMesh& mesh, const DecimationOptions& options,
-            const Eigen::VectorXd& importance)
+  Decimator(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+            const DecimationOptions& options, const Eigen::VectorXd& importance)
       : mesh_(mesh), options_(options) {
     const int n = static_cast<int>(mesh.vertices.rows());
     const int max_nodes = 2 * n;
@@ -52,64 +72,62 @@ class Decimator {
     radius_.assign(max_nodes, 0.0);
     for (int i = 0; i < n; ++i) centre_[i] = mesh.vertices.row(i).transpose();
     merged_into_.assign(max_nodes, -1);
+    stamp_.assign(max_nodes, 0);
+    memory_.resize(max_nodes);
     neighbours_.resize(max_nodes);
     incident_triangles_.resize(max_nodes);
+    for (int i = 0; i < n; ++i) {
+      neighbours_[i].assign(adjacency.neighbours.begin() + adjacency.neighbour_offsets[i],
+                            adjacency.neighbours.begin() + adjacency.neighbour_offsets[i + 1]);
+      incident_triangles_[i].assign(adjacency.vertex_triangles.begin() + adjacency.triangle_offsets[i],
+                                    adjacency.vertex_triangles.begin() + adjacency.triangle_offsets[i + 1]);
+    }
     alive_count_ = n;
     node_count_ = n;
-  }
-
-  void connect_mesh_edges() {
-    for (Eigen::Index t = 0; t < mesh_.triangles.rows(); ++t) {
-      for (int k = 0; k < 3; ++k) {
-        const int a = mesh_.triangles(t, k), b = mesh_.triangles(t, (k + 1) % 3);
-        neighbours_[a].push_back(b);
-        neighbours_[b].push_back(a);
-        incident_triangles_[a].push_back(static_cast<int>(t));
-      }
-    }
-    for (auto& list : neighbours_) sort_unique(list);
   }
 
   // Neighbourhood enrichment (§3.1): pairs closer than `radius` that share no edge, unless their
   // normals face each other across empty space. A uniform grid keeps it near linear.
   void connect_nearby_vertices(double radius);
 
-  void seed_queue() {
-    for (int u = 0; u < node_count_; ++u) {
-      if (merged_into_[u] >= 0) continue;
-      for (const int v : neighbours_[u])
-        if (u < v) push_candidate(u, v);
-    }
+  // One entry per alive node.
+  void seed_queue(bool check_flips) {
+    for (int u = 0; u < node_count_; ++u)
+      if (merged_into_[u] < 0) scan_pairs(u, check_flips);
   }
 
   // Collapses until `target` spheres remain or no pair is left, recording each collapse.
   void run(int target, const ProgressCallback& progress, CollapseHierarchy& record) {
     const int total_work = std::max(1, alive_count_ - target);
     bool allow_flips = !options_.prevent_flips;
-    int rejected_since_seed = 0;
+    bool rejected_since_seed = false;
     while (alive_count_ > target) {
       if (queue_.empty()) {
-        // Pairs rejected for flipping are not re-scored when their neighbourhood changes;
-        // give every remaining pair another chance, and on a second dead end, allow flips
-        // rather than stop short of the requested count.
-        if (rejected_since_seed == 0) break;
-        const int before = alive_count_;
-        rejected_since_seed = 0;
-        seed_queue();
-        if (queue_.empty()) break;
-        if (before == last_seed_alive_count_) allow_flips = true;
-        last_seed_alive_count_ = before;
+        // A node whose pairs all flip a triangle drops out of the queue; its neighbourhood may
+        // have changed since. Give every node another chance, and on a second dead end allow
+        // flips rather than stop short of the requested count.
+        if (!rejected_since_seed) break;
+        if (alive_count_ == alive_at_last_seed_) allow_flips = true;
+        alive_at_last_seed_ = alive_count_;
+        rejected_since_seed = false;
+        seed_queue(!allow_flips);
         continue;
       }
       const Candidate top = queue_.top();
       queue_.pop();
-      if (merged_into_[top.u] >= 0 || merged_into_[top.v] >= 0) continue;  // stale
-      const SphereFit fit = fit_pair(top.u, top.v);
-      if (!allow_flips && flips_a_triangle(top.u, top.v, fit.sphere.head<3>())) {
-        ++rejected_since_seed;
+      if (merged_into_[top.node] >= 0 || top.stamp != stamp_[top.node]) continue;  // superseded
+      if (merged_into_[top.partner] >= 0) {
+        rescore(top.node);  // partner merged away: re-score lazily
         continue;
       }
-      collapse(top.u, top.v, fit, record);
+      const SphereFit fit = fit_pair(top.node, top.partner);
+      if (!allow_flips && flips_a_triangle(top.node, top.partner, fit.sphere.head<3>())) {
+        rejected_since_seed = true;
+        scan_pairs(top.node, true);
+        continue;
+      }
+      const int w = collapse(top.node, top.partner, fit, record);
+      scan_pairs(w, false);
       const int done = leaf_count_ - alive_count_;
       if (progress && done % 1024 == 0 && !progress(std::min(1.0, double(done) / total_work))) {
         throw Cancelled();
@@ -134,15 +152,73 @@ class Decimator {
   }
 
   SphereFit fit_pair(int u, int v) const {
-    const SphereQuadric q = quadric_[u] + quadric_[v];
-    WidthIntervals w = width_[u];
-    w.merge(width_[v]);
-    return fit_sphere(q, kRadiusBoundFactor * w.width(), centre_[u], centre_[v]);
+    return fit_sphere(quadric_[u] + quadric_[v],
+                      kRadiusBoundFactor * merged_width(width_[u], width_[v]), centre_[u], centre_[v]);
   }
 
-  void push_candidate(int u, int v) {
-    const SphereFit fit = fit_pair(u, v);
-    queue_.push({fit.cost, std::min(u, v), std::max(u, v)});
+  void push_entry(int u, double cost, int partner) {
+    queue_.push({cost, u, partner, ++stamp_[u]});
+  }
+
+  // Scores every pair of u, remembers the cheapest, pushes the best (with `check_flips`, only
+  // pairs that flip nothing count; when every pair flips, u waits for a re-seed). New
+  // neighbours learn their pair's cost, so that they need not rescan for it.
+  void scan_pairs(int u, bool check_flips) {
+    PairMemory& memory = memory_[u];
+    std::fill(std::begin(memory.cost), std::end(memory.cost), std::numeric_limits<double>::infinity());
+    std::fill(std::begin(memory.partner), std::end(memory.partner), -1);
+    memory.newer_cost = std::numeric_limits<double>::infinity();
+    memory.newer_partner = -1;
+    memory.flips_skipped = false;
+    for (const int v : neighbours_[u]) {
+      const SphereFit fit = fit_pair(u, v);
+      PairMemory& other = memory_[v];
+      if (fit.cost < other.newer_cost) {
+        other.newer_cost = fit.cost;
+        other.newer_partner = u;
+      }
+      if (!(fit.cost < memory.cost[PairMemory::kKept - 1])) continue;
+      if (check_flips && flips_a_triangle(u, v, fit.sphere.head<3>())) {
+        memory.flips_skipped = true;
+        continue;
+      }
+      int slot = PairMemory::kKept - 1;
+      for (; slot > 0 && fit.cost < memory.cost[slot - 1]; --slot) {
+        memory.cost[slot] = memory.cost[slot - 1];
+        memory.partner[slot] = memory.partner[slot - 1];
+      }
+      memory.cost[slot] = fit.cost;
+      memory.partner[slot] = v;
+    }
+    if (memory.partner[0] >= 0) push_entry(u, memory.cost[0], memory.partner[0]);
+    else ++stamp_[u];
+  }
+
+  // u's best partner was merged away: its next best is in its memory unless all of those are
+  // gone too. (A remembered partner still alive is unchanged, so is its cost.)
+  void rescore(int u) {
+    const PairMemory& memory = memory_[u];
+    int kept = 0;
+    while (kept < PairMemory::kKept && memory.partner[kept] >= 0 && merged_into_[memory.partner[kept]] >= 0) ++kept;
+    const bool old_known = kept < PairMemory::kKept && memory.partner[kept] >= 0;
+    const bool newer_known = memory.newer_partner < 0 || merged_into_[memory.newer_partner] < 0;
+    // A cheaper pair may hide among those the memory does not hold: scan them all again.
+    if (!newer_known || memory.flips_skipped || (!old_known && kept == PairMemory::kKept)) {
+      scan_pairs(u, false);
+      return;
+    }
+    double cost = std::numeric_limits<double>::infinity();
+    int partner = -1;
+    if (old_known) {
+      cost = memory.cost[kept];
+      partner = memory.partner[kept];
+    }
+    if (memory.newer_partner >= 0 && memory.newer_cost < cost) {
+      cost = memory.newer_cost;
+      partner = memory.newer_partner;
+    }
+    if (partner >= 0) push_entry(u, cost, partner);
+    else ++stamp_[u];
   }
 
   // Would moving u and v to `centre` turn a surviving triangle of the complex over?
@@ -170,7 +246,7 @@ class Decimator {
     return false;
   }
 
-  void collapse(int u, int v, const SphereFit& fit, CollapseHierarchy& record) {
+  int collapse(int u, int v, const SphereFit& fit, CollapseHierarchy& record) {
     const int w = node_count_++;
     quadric_[w] = quadric_[u] + quadric_[v];
     width_[w] = width_[u];
@@ -205,7 +281,7 @@ class Decimator {
                return a == b || b == c || a == c;
              }), tw.end());
     sort_unique(tw);
-    for (const int x : nw) push_candidate(w, x);
+    return w;
   }
 
  public:
@@ -214,12 +290,14 @@ class Decimator {
   int leaf_count_ = 0;
   int node_count_ = 0;
   int alive_count_ = 0;
-  int last_seed_alive_count_ = -1;
+  int alive_at_last_seed_ = -1;
   std::vector<SphereQuadric> quadric_;
   std::vector<WidthIntervals> width_;
   std::vector<Eigen::Vector3d> centre_;
   std::vector<double> radius_;
   std::vector<int> merged_into_;  // per node: the node it was merged into, -1 while alive
+  std::vector<unsigned> stamp_;   // per node: the stamp of its current queue entry
+  std::vector<PairMemory> memory_;
   std::vector<std::vector<int>> neighbours_;
   std::vector<std::vector<int>> incident_triangles_;  // mesh triangles spanning 3 nodes
   CandidateQueue queue_;
@@ -301,12 +379,12 @@ CollapseHierarchy build_hierarchy(const TriangleMesh& prepared_mesh,
   unit.vertices = (prepared_mesh.vertices.rowwise() - record.normalization.centre.transpose()) /
                   record.normalization.scale;
   unit.triangles = prepared_mesh.triangles;
-  record.importance = importance_kernel(unit, options.sigma);
+  const MeshAdjacency adjacency = mesh_adjacency(unit);
+  record.importance = importance_kernel(unit, adjacency, options.sigma);
 
-  Decimator decimator(unit, options, record.importance);
-  decimator.connect_mesh_edges();
+  Decimator decimator(unit, adjacency, options, record.importance);
   if (options.enrichment > 0.0) decimator.connect_nearby_vertices(options.enrichment);
-  decimator.seed_queue();
+  decimator.seed_queue(false);
   record.children.reserve(n);
   record.collapse_cost.reserve(n);
   decimator.run(options.target_spheres, progress, record);

@@ -33,22 +33,34 @@ WidthIntervals WidthIntervals::empty() {
 }
 
 void WidthIntervals::include(const std::array<float, kWidthDirectionCount>& projections) {
+#pragma omp simd
   for (int j = 0; j < kWidthDirectionCount; ++j) {
-    low[j] = std::min(low[j], projections[j]);
-    high[j] = std::max(high[j], projections[j]);
+    low[j] = lesser(low[j], projections[j]);
+    high[j] = greater(high[j], projections[j]);
   }
 }
 
 void WidthIntervals::merge(const WidthIntervals& other) {
+#pragma omp simd
   for (int j = 0; j < kWidthDirectionCount; ++j) {
-    low[j] = std::min(low[j], other.low[j]);
-    high[j] = std::max(high[j], other.high[j]);
+    low[j] = lesser(low[j], other.low[j]);
+    high[j] = greater(high[j], other.high[j]);
   }
 }
 
 double WidthIntervals::width() const {
   float smallest = std::numeric_limits<float>::max();
-  for (int j = 0; j < kWidthDirectionCount; ++j) smallest = std::min(smallest, high[j] - low[j]);
+#pragma omp simd reduction(min : smallest)
+  for (int j = 0; j < kWidthDirectionCount; ++j) smallest = lesser(smallest, high[j] - low[j]);
+  return smallest > 0.0f ? smallest : 0.0;
+}
+
+double merged_width(const WidthIntervals& a, const WidthIntervals& b) {
+  float smallest = std::numeric_limits<float>::max();
+#pragma omp simd reduction(min : smallest)
+  for (int j = 0; j < kWidthDirectionCount; ++j) {
+    smallest = lesser(smallest, greater(a.high[j], b.high[j]) - lesser(a.low[j], b.low[j]));
+  }
   return smallest > 0.0f ? smallest : 0.0;
 }
 

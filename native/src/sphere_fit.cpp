@@ -1,29 +1,54 @@
 #include "spheremesh/sphere_fit.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace spheremesh {
 namespace {
 
-// A pivot smaller than this fraction of the matrix's largest diagonal entry counts as singular.
-// Relative, so the test means the same for a model in millimetres or kilometres (SPEC §4.3).
+// A Cholesky pivot below this fraction of its diagonal entry counts as singular: relative, so
+// the test means the same for a model in millimetres or in kilometres (SPEC §4.3).
 constexpr double kRelativePivot = 1e-9;
+// A "solution" farther than this many times the problem's own size from the merged pair is the
+// mark of a nearly free direction (a tube's axis) rather than a real optimum.
+constexpr double kMaxRelativeReach = 100.0;
 
+// Solves m x = rhs for a small symmetric positive semi-definite m by Cholesky without
+// pivoting; false when a pivot is relatively tiny (the system is singular for our purpose).
 template <int N>
-bool solve_if_well_conditioned(const Eigen::Matrix<double, N, N>& m,
-                               const Eigen::Matrix<double, N, 1>& rhs,
-                               Eigen::Matrix<double, N, 1>& solution) {
-  const double scale = m.diagonal().cwiseAbs().maxCoeff();
-  if (!(scale > 0.0)) return false;
-  const Eigen::LDLT<Eigen::Matrix<double, N, N>> ldlt(m);
-  if (ldlt.info() != Eigen::Success) return false;
-  const auto pivots = ldlt.vectorD();
-  // Positive semi-definite input: a tiny or negative pivot means a (nearly) free direction.
-  if (pivots.minCoeff() <= kRelativePivot * scale) return false;
-  solution = ldlt.solve(rhs);
-  return solution.allFinite();
+bool solve_spd(const double (&m)[N][N], const double (&rhs)[N], double (&x)[N]) {
+  double l[N][N];
+  for (int j = 0; j < N; ++j) {
+    double d = m[j][j];
+    for (int k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
+    if (!(d > kRelativePivot * m[j][j])) return false;
+    l[j][j] = std::sqrt(d);
+    const double inverse = 1.0 / l[j][j];
+    for (int i = j + 1; i < N; ++i) {
+      double s = m[i][j];
+      for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k];
+      l[i][j] = s * inverse;
+    }
+  }
+  double y[N];
+  for (int i = 0; i < N; ++i) {
+    double s = rhs[i];
+    for (int k = 0; k < i; ++k) s -= l[i][k] * y[k];
+    y[i] = s / l[i][i];
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    double s = y[i];
+    for (int k = i + 1; k < N; ++k) s -= l[k][i] * x[k];
+    x[i] = s / l[i][i];
+  }
+  return true;
+}
+
+void unpack(const SphereQuadric& q, double (&a)[4][4]) {
+  int k = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j) a[i][j] = a[j][i] = q.a[k++];
 }
 
 // argmin over t in [lo, hi] of 1/2 a t^2 - beta t (a >= 0).
@@ -37,16 +62,16 @@ SphereFit evaluated(const SphereQuadric& quadric, const Eigen::Vector4d& sphere)
 }
 
 // Centre restricted to u + lambda (v - u), lambda in [0, 1], radius in [0, max_radius].
-SphereFit fit_on_segment(const SphereQuadric& quadric, const Eigen::Matrix4d& a,
-                         const Eigen::Vector4d& b, double max_radius, const Eigen::Vector3d& u,
-                         const Eigen::Vector3d& v) {
+SphereFit fit_on_segment(const SphereQuadric& quadric, double max_radius,
+                         const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  const Eigen::Matrix4d a = quadric.matrix();
   const Eigen::Vector3d mu = v - u;
   const Eigen::Vector4d s0(u.x(), u.y(), u.z(), 0.0);
   Eigen::Matrix<double, 4, 2> basis = Eigen::Matrix<double, 4, 2>::Zero();
   basis.block<3, 1>(0, 0) = mu;
   basis(3, 1) = 1.0;
   const Eigen::Matrix2d a2 = basis.transpose() * a * basis;
-  const Eigen::Vector2d b2 = basis.transpose() * (b - a * s0);
+  const Eigen::Vector2d b2 = basis.transpose() * (quadric.vector() - a * s0);
   auto sphere_at = [&](double lambda, double radius) {
     const Eigen::Vector3d centre = u + lambda * mu;
     return Eigen::Vector4d(centre.x(), centre.y(), centre.z(), radius);
@@ -57,10 +82,11 @@ SphereFit fit_on_segment(const SphereQuadric& quadric, const Eigen::Matrix4d& a,
     const double radius = minimise_1d(a2(1, 1), b2(1) - a2(1, 0) * 0.5, 0.0, max_radius);
     return evaluated(quadric, sphere_at(0.5, radius));
   }
-  Eigen::Vector2d x;
-  if (solve_if_well_conditioned<2>(a2, b2, x) && x(0) >= 0.0 && x(0) <= 1.0 && x(1) >= 0.0 &&
-      x(1) <= max_radius) {
-    return evaluated(quadric, sphere_at(x(0), x(1)));
+  const double m2[2][2] = {{a2(0, 0), a2(0, 1)}, {a2(1, 0), a2(1, 1)}};
+  const double r2[2] = {b2(0), b2(1)};
+  double x[2];
+  if (solve_spd<2>(m2, r2, x) && x[0] >= 0.0 && x[0] <= 1.0 && x[1] >= 0.0 && x[1] <= max_radius) {
+    return evaluated(quadric, sphere_at(x[0], x[1]));
   }
   // The optimum lies on a side of the box [0,1] x [0,R]: minimise along each, keep the best.
   SphereFit best{sphere_at(0.5, 0.0), std::numeric_limits<double>::infinity()};
@@ -82,23 +108,33 @@ SphereFit fit_on_segment(const SphereQuadric& quadric, const Eigen::Matrix4d& a,
 SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eigen::Vector3d& u,
                      const Eigen::Vector3d& v) {
   max_radius = std::max(0.0, max_radius);
-  const Eigen::Matrix4d a = quadric.matrix();
-  const Eigen::Vector4d b = quadric.vector();
+  double a[4][4];
+  unpack(quadric, a);
+  const Eigen::Vector3d middle = 0.5 * (u + v);
+  const double reach = kMaxRelativeReach * ((v - u).norm() + max_radius) + 1e-300;
+  auto plausible = [&](const double* centre) {
+    return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).norm() <= reach;
+  };
 
-  Eigen::Vector4d free_optimum;
-  if (solve_if_well_conditioned<4>(a, b, free_optimum)) {
-    const double r = free_optimum(3);
-    if (r >= 0.0 && r <= max_radius) return evaluated(quadric, free_optimum);
+  double s[4];
+  if (solve_spd<4>(a, quadric.b, s) && plausible(s)) {
+    if (s[3] >= 0.0 && s[3] <= max_radius) {
+      // At the free optimum A s = b, so the cost is c - 1/2 b.s.
+      const double cost = quadric.c - 0.5 * (quadric.b[0] * s[0] + quadric.b[1] * s[1] +
+                                             quadric.b[2] * s[2] + quadric.b[3] * s[3]);
+      return {Eigen::Vector4d(s[0], s[1], s[2], s[3]), cost > 0.0 ? cost : 0.0};
+    }
     // Convexity: the constrained optimum lies on the violated bound; minimise q with r fixed.
-    const double bound = r < 0.0 ? 0.0 : max_radius;
-    const Eigen::Matrix3d a_qq = a.topLeftCorner<3, 3>();
-    const Eigen::Vector3d rhs = b.head<3>() - a.block<3, 1>(0, 3) * bound;
-    Eigen::Vector3d centre;
-    if (solve_if_well_conditioned<3>(a_qq, rhs, centre)) {
-      return evaluated(quadric, Eigen::Vector4d(centre.x(), centre.y(), centre.z(), bound));
+    const double bound = s[3] < 0.0 ? 0.0 : max_radius;
+    const double a_qq[3][3] = {{a[0][0], a[0][1], a[0][2]}, {a[1][0], a[1][1], a[1][2]}, {a[2][0], a[2][1], a[2][2]}};
+    const double rhs[3] = {quadric.b[0] - a[0][3] * bound, quadric.b[1] - a[1][3] * bound,
+                           quadric.b[2] - a[2][3] * bound};
+    double q[3];
+    if (solve_spd<3>(a_qq, rhs, q) && plausible(q)) {
+      return evaluated(quadric, Eigen::Vector4d(q[0], q[1], q[2], bound));
     }
   }
-  return fit_on_segment(quadric, a, b, max_radius, u, v);
+  return fit_on_segment(quadric, max_radius, u, v);
 }
 
 }  // namespace spheremesh

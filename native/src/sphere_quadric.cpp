@@ -35,7 +35,12 @@ Eigen::Matrix4d SphereQuadric::matrix() const {
 }
 
 double SphereQuadric::evaluate(const Eigen::Vector4d& s) const {
-  return 0.5 * s.dot(matrix() * s) - vector().dot(s) + c;
+  // 1/2 s^T A s from the upper triangle: diagonal terms halved, off-diagonal ones once.
+  const double quadratic = 0.5 * (a[0] * s[0] * s[0] + a[4] * s[1] * s[1] + a[7] * s[2] * s[2] +
+                                  a[9] * s[3] * s[3]) +
+                           a[1] * s[0] * s[1] + a[2] * s[0] * s[2] + a[3] * s[0] * s[3] +
+                           a[5] * s[1] * s[2] + a[6] * s[1] * s[3] + a[8] * s[2] * s[3];
+  return quadratic - (b[0] * s[0] + b[1] * s[1] + b[2] * s[2] + b[3] * s[3]) + c;
 }
 
 double SphereQuadric::clamped_cost(const Eigen::Vector4d& sphere) const {

@@ -1,5 +1,7 @@
 #include "spheremesh/vertex_quadrics.h"
 
+#include "spheremesh/mesh_adjacency.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -11,32 +13,11 @@ Eigen::Vector3d corner(const TriangleMesh& mesh, int t, int k) {
   return mesh.vertices.row(mesh.triangles(t, k)).transpose();
 }
 
-// Vertices on an edge used by one triangle only: their angle defect is measured against pi.
-std::vector<char> boundary_vertices(const TriangleMesh& mesh) {
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(3 * mesh.triangles.rows());
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.triangles(t, k), b = mesh.triangles(t, (k + 1) % 3);
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<char> on_boundary(mesh.vertices.rows(), 0);
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) on_boundary[edges[i].first] = on_boundary[edges[i].second] = 1;
-    i = j;
-  }
-  return on_boundary;
-}
-
 }  // namespace
 
-Eigen::VectorXd curvature_energy(const TriangleMesh& mesh) {
+Eigen::VectorXd curvature_energy(const TriangleMesh& mesh, const MeshAdjacency& adjacency) {
   const Eigen::Index n = mesh.vertices.rows();
-  Eigen::MatrixX3d laplacian = Eigen::MatrixX3d::Zero(n, 3);  // sum of cot-weighted edge vectors
+  std::vector<Eigen::Vector3d> laplacian(n, Eigen::Vector3d::Zero());  // cot-weighted edge sums
   Eigen::VectorXd area = Eigen::VectorXd::Zero(n);             // barycentric cell areas
   Eigen::VectorXd angle_sum = Eigen::VectorXd::Zero(n);
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
@@ -52,27 +33,28 @@ Eigen::VectorXd curvature_energy(const TriangleMesh& mesh) {
       area[i] += double_area / 6.0;
       // The angle at i weighs the opposite edge (j, l).
       const Eigen::Vector3d opposite = x[(k + 2) % 3] - x[(k + 1) % 3];
-      laplacian.row(j) += cot * opposite.transpose();
-      laplacian.row(l) -= cot * opposite.transpose();
+      laplacian[j] += cot * opposite;
+      laplacian[l] -= cot * opposite;
     }
   }
-  const std::vector<char> on_boundary = boundary_vertices(mesh);
   Eigen::VectorXd energy = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!(area[i] > 0.0)) continue;
     // Laplace-Beltrami of the position is -2 H n: |.|^2 = 4 H^2.
-    const double four_h2 = (laplacian.row(i) / (2.0 * area[i])).squaredNorm();
-    const double gauss = ((on_boundary[i] ? M_PI : 2.0 * M_PI) - angle_sum[i]) / area[i];
+    const double four_h2 = (laplacian[i] / (2.0 * area[i])).squaredNorm();
+    const double full_turn = adjacency.on_boundary(static_cast<int>(i)) ? M_PI : 2.0 * M_PI;
+    const double gauss = (full_turn - angle_sum[i]) / area[i];
     energy[i] = std::max(0.0, four_h2 - 2.0 * gauss);
   }
   return energy;
 }
 
-Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, double sigma) {
+Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                                  double sigma) {
   const Eigen::Index n = mesh.vertices.rows();
   if (sigma == 0.0) return Eigen::VectorXd::Ones(n);
   const double bbd = bounding_box_diagonal(mesh.vertices);
-  return (Eigen::VectorXd::Ones(n) + sigma * bbd * bbd * curvature_energy(mesh)).eval();
+  return (Eigen::VectorXd::Ones(n) + sigma * bbd * bbd * curvature_energy(mesh, adjacency)).eval();
 }
 
 std::vector<SphereQuadric> vertex_quadrics(const TriangleMesh& mesh,
@@ -122,19 +104,26 @@ std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh) {
     widths[i].include(projection[i]);
   }
   // Projection is linear: the cell corners' projections are averages of the vertices' ones.
-  Projection corner_value;
+  // Vertex k's cell in a triangle has corners k, the midpoints of its two sides and the centroid.
+  Projection middle[3], centroid;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
     const int v[3] = {mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2)};
+    const Projection &a = projection[v[0]], &b = projection[v[1]], &c = projection[v[2]];
+#pragma omp simd
+    for (int d = 0; d < kWidthDirectionCount; ++d) {
+      middle[0][d] = 0.5f * (a[d] + b[d]);  // side 0-1
+      middle[1][d] = 0.5f * (b[d] + c[d]);  // side 1-2
+      middle[2][d] = 0.5f * (c[d] + a[d]);  // side 2-0
+      centroid[d] = (a[d] + b[d] + c[d]) * (1.0f / 3.0f);
+    }
     for (int k = 0; k < 3; ++k) {
-      const Projection& a = projection[v[k]];
-      const Projection& b = projection[v[(k + 1) % 3]];
-      const Projection& c = projection[v[(k + 2) % 3]];
-      for (int d = 0; d < kWidthDirectionCount; ++d) corner_value[d] = 0.5f * (a[d] + b[d]);
-      widths[v[k]].include(corner_value);
-      for (int d = 0; d < kWidthDirectionCount; ++d) corner_value[d] = 0.5f * (a[d] + c[d]);
-      widths[v[k]].include(corner_value);
-      for (int d = 0; d < kWidthDirectionCount; ++d) corner_value[d] = (a[d] + b[d] + c[d]) / 3.0f;
-      widths[v[k]].include(corner_value);
+      WidthIntervals& w = widths[v[k]];
+      const Projection &before = middle[(k + 2) % 3], &after = middle[k];
+#pragma omp simd
+      for (int d = 0; d < kWidthDirectionCount; ++d) {
+        w.low[d] = lesser(w.low[d], lesser(lesser(before[d], after[d]), centroid[d]));
+        w.high[d] = greater(w.high[d], greater(greater(before[d], after[d]), centroid[d]));
+      }
     }
   }
   return widths;

@@ -12,6 +12,11 @@ namespace spheremesh {
 constexpr int kWidthDirectionCount = 33;
 const std::array<Eigen::Vector3d, kWidthDirectionCount>& width_directions();
 
+// min and max written as plain selects, which the compiler vectorises (std::min's reference
+// semantics and NaN rules keep it from doing so without -ffast-math).
+inline float lesser(float a, float b) { return a < b ? a : b; }
+inline float greater(float a, float b) { return a > b ? a : b; }
+
 struct WidthIntervals {
   // float: the bound only needs a few digits, and halving the size helps the collapse loop.
   std::array<float, kWidthDirectionCount> low;
@@ -25,6 +30,9 @@ struct WidthIntervals {
   /// min_j (high_j - low_j), 0 for a point or a planar region.
   double width() const;
 };
+
+/// The width of the union of two regions, without forming it (the collapse loop's hot path).
+double merged_width(const WidthIntervals& a, const WidthIntervals& b);
 
 /// The bound on a region's sphere radius: 3/4 of its directional width.
 constexpr double kRadiusBoundFactor = 0.75;

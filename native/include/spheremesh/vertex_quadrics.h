@@ -6,17 +6,20 @@
 #include <Eigen/Core>
 
 #include "spheremesh/directional_width.h"
+#include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_quadric.h"
 #include "spheremesh/triangle_mesh.h"
 
 namespace spheremesh {
 
 /// Per vertex kappa1^2 + kappa2^2 = 4H^2 - 2K (clamped at 0), from the cotangent mean curvature
-/// normal and the angle defect over barycentric areas, in units of 1/length^2. #V entries.
-Eigen::VectorXd curvature_energy(const TriangleMesh& mesh);
+/// normal and the angle defect over barycentric areas (against pi on the boundary, which
+/// `adjacency` tells), in units of 1/length^2. #V entries.
+Eigen::VectorXd curvature_energy(const TriangleMesh& mesh, const MeshAdjacency& adjacency);
 
 /// K_sigma = 1 + sigma * bbd^2 * (kappa1^2 + kappa2^2) per vertex (paper §3.2); all 1 for sigma 0.
-Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, double sigma);
+Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                                  double sigma);
 
 /// Q_i = sum over incident triangles t of w_{i,t} Q_t, w_{i,t} = integral of the importance over
 /// cell_i within t (area/3 for importance 1), plus `point_pull * w_i * |q - x_i|^2` (w_i the
