@@ -9,7 +9,6 @@ with them. The mesh gets one vertex group per deform bone and an Armature modifi
 """
 import re
 
-import bmesh
 import bpy
 import numpy as np
 
@@ -124,26 +123,22 @@ def _add_handles(source, rig, spheres, collection, min_length):
 
 def write_weights(obj, group_names, influence_indices, influence_weights):
     """Adds one vertex group per name and writes the (#V, m) influences (primitive indices into
-    group_names, weights; entries with index < 0 or weight <= 0 are skipped) through one bmesh
-    pass, far faster than VertexGroup.add per vertex."""
-    groups = np.array([obj.vertex_groups.new(name=name).index for name in group_names], dtype=np.int64)
+    group_names, weights; entries with index < 0 or weight <= 0 are skipped). Blender has no
+    bulk setter for weights; one VertexGroup.add per entry, sorted by group, measured faster
+    than a bmesh pass (which also copies the whole mesh twice)."""
+    groups = [obj.vertex_groups.new(name=name) for name in group_names]
     indices = np.asarray(influence_indices, dtype=np.int64)
     weights = np.asarray(influence_weights, dtype=np.float64)
+    vertices = np.broadcast_to(np.arange(len(indices))[:, None], indices.shape)
     used = (indices >= 0) & (weights > 0.0)
-    group_rows = np.where(used, groups[np.clip(indices, 0, None)], -1).tolist()
-    weight_rows = weights.tolist()
-    mesh = bmesh.new()
-    try:
-        mesh.from_mesh(obj.data)
-        layer = mesh.verts.layers.deform.verify()
-        for vertex, group_row, weight_row in zip(mesh.verts, group_rows, weight_rows):
-            deform = vertex[layer]
-            for group, weight in zip(group_row, weight_row):
-                if group >= 0:
-                    deform[group] = weight
-        mesh.to_mesh(obj.data)
-    finally:
-        mesh.free()
+    indices, vertices, weights = indices[used], vertices[used], weights[used]
+    order = np.argsort(indices, kind="stable")
+    bounds = np.searchsorted(indices[order], np.arange(len(groups) + 1)).tolist()
+    vertex_list, weight_list = vertices[order].tolist(), weights[order].tolist()
+    for group, begin, end in zip(groups, bounds[:-1], bounds[1:]):
+        add = group.add
+        for entry in range(begin, end):
+            add((vertex_list[entry],), weight_list[entry], "REPLACE")
 
 
 def build_rig(source, spheres, edges, triangles, influence_indices, influence_weights):
