@@ -60,7 +60,7 @@ def render(path, visible):
 
 def main():
     arguments = parse_arguments()
-    out = pathlib.Path(arguments.out)
+    out = pathlib.Path(arguments.out).resolve()  # Blender wants absolute paths
     out.mkdir(parents=True, exist_ok=True)
     blender_scene.require_addon()
     blender_scene.empty_scene()

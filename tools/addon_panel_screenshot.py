@@ -27,6 +27,7 @@ def rigged_elephant():
     elephant.rotation_euler.x = math.pi / 2
     bpy.ops.sphere_meshes.approximate(spheres=45)
     bpy.ops.sphere_meshes.build_rig()
+    elephant.display_type = "WIRE"  # the spheres sit inside the mesh
     blender_scene.make_active(elephant)
 
 
@@ -72,6 +73,8 @@ def screenshot():
 bpy.context.preferences.view.show_splash = False  # read after start-up scripts have run
 rigged_elephant()
 bpy.app.timers.register(open_sidebar, first_interval=1.0)
+# Half a second apart, found by trial: with gaps of two seconds only the first step landed.
+# Look at the PNG: on a busy machine a step can still be lost.
 for step in range(3):
-    bpy.app.timers.register(next_tab, first_interval=2.0 + 0.5 * step)
-bpy.app.timers.register(screenshot, first_interval=4.0)
+    bpy.app.timers.register(next_tab, first_interval=3.0 + 0.5 * step)
+bpy.app.timers.register(screenshot, first_interval=6.0)
