@@ -35,6 +35,11 @@ def mesh_problem(obj):
     return None
 
 
+# The interpolated surface needs a binding of the geometry work's boundary_mesh (not on main
+# yet); until then the display shows spheres, edges and triangles only.
+BOUNDARY_AVAILABLE = hasattr(_spheremesh, "boundary_mesh")
+
+
 def _level_arrays(level):
     return level.spheres, level.edges, level.triangles
 
@@ -44,7 +49,7 @@ def show_level(source, session, sphere_count):
     level = session.hierarchy.level(sphere_count)
     settings = source.sphere_meshes
     boundary = None
-    if hasattr(_spheremesh, "boundary_mesh"):  # bound by the geometry work, not yet on main
+    if BOUNDARY_AVAILABLE:
         boundary = _spheremesh.boundary_mesh(level.spheres, level.edges, level.triangles,
                                              settings.boundary_resolution)
     display_builder.build_display(source, *_level_arrays(level), boundary=boundary)
