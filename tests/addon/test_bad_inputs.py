@@ -48,6 +48,12 @@ bpy.context.scene.collection.objects.link(wire_object)
 blender_scene.make_active(wire_object)
 fails(ops.approximate, ["no faces"], spheres=2)
 
+# Meshes the engine refuses: its ValueError becomes the report.
+blender_scene.add_mesh_object("NotANumber", [(0, 0, 0), (1, 0, 0), (float("nan"), 1, 0)], [(0, 1, 2)])
+fails(ops.approximate, ["nan"], spheres=1)
+blender_scene.add_mesh_object("Collapsed", [(0, 0, 0)] * 3, [(0, 1, 2)])
+fails(ops.approximate, ["degenerate"], spheres=1)
+
 # More spheres than vertices; then levels outside the hierarchy, and no session yet.
 bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=2)
 ico = bpy.context.active_object
