@@ -24,6 +24,20 @@ def source_object(context):
     return obj
 
 
+def owned_source(context):
+    """source_object(), first forgetting a rig or display that belongs to another object (a
+    duplicated mesh copies the pointers of its original, whose objects it must not touch)."""
+    source = source_object(context)
+    if source is not None and source.type == "MESH":
+        settings = source.sphere_meshes
+        if settings.rig is not None and settings.rig.get(SOURCE_PROPERTY) != source:
+            settings.rig = None
+        display = settings.display
+        if display is not None and any(obj.get(SOURCE_PROPERTY) != source for obj in display.objects):
+            settings.display = None
+    return source
+
+
 def mesh_problem(obj):
     """Why `obj` cannot be approximated, or None if it can."""
     if obj is None:
@@ -93,7 +107,7 @@ class _SessionOperator:
 
     def session(self, context):
         """(source, session) or (source, None) after reporting that there is no session."""
-        source = source_object(context)
+        source = owned_source(context)
         session = session_state.session_of(source)
         if session is None:
             self.report({"ERROR"}, f"'{source.name}' has no sphere-mesh yet: press Compute first")
@@ -120,7 +134,7 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
 
     def _inputs(self, context):
         """(source, vertices, triangles) or None after reporting what is wrong."""
-        source = source_object(context)
+        source = owned_source(context)
         problem = mesh_problem(source)
         if problem is None and self.spheres > len(source.data.vertices):
             problem = (f"{self.spheres} spheres asked but '{source.name}' has only "
@@ -288,7 +302,7 @@ class SPHERE_MESHES_OT_remove_display(_SessionOperator, bpy.types.Operator):
     bl_options = {"REGISTER", "UNDO"}
 
     def execute(self, context):
-        source = source_object(context)
+        source = owned_source(context)
         if source.sphere_meshes.display is None:
             self.report({"ERROR"}, f"'{source.name}' has no sphere-mesh display")
             return {"CANCELLED"}
@@ -303,7 +317,7 @@ class SPHERE_MESHES_OT_remove_rig(_SessionOperator, bpy.types.Operator):
     bl_options = {"REGISTER", "UNDO"}
 
     def execute(self, context):
-        source = source_object(context)
+        source = owned_source(context)
         if source.sphere_meshes.rig is None:
             self.report({"ERROR"}, f"'{source.name}' has no rig")
             return {"CANCELLED"}
@@ -331,7 +345,7 @@ class SPHERE_MESHES_OT_export(_SessionOperator, bpy.types.Operator, ExportHelper
         return {"RUNNING_MODAL"}
 
     def execute(self, context):
-        source = source_object(context)
+        source = owned_source(context)
         if source.sphere_meshes.rig is None:
             self.report({"ERROR"}, f"'{source.name}' has no rig to export: press Build Rig first")
             return {"CANCELLED"}

@@ -45,4 +45,19 @@ for level in (12, 60):
     rest = kept
 
 assert session_state.session_of(elephant).skinning_solver is solver, "the solver was refactored"
+
+# A duplicate (Shift+D copies the settings and their pointers) gets its own rig and display and
+# leaves the original's alone.
+original_shape = blender_scene.evaluated_positions(elephant)
+original_rig, original_display = elephant.sphere_meshes.rig, elephant.sphere_meshes.display
+twin = elephant.copy()
+twin.data = elephant.data.copy()
+bpy.context.scene.collection.objects.link(twin)
+blender_scene.make_active(twin)
+assert bpy.ops.sphere_meshes.set_level(spheres=20) == {"FINISHED"}
+assert bpy.ops.sphere_meshes.build_rig() == {"FINISHED"}
+assert twin.sphere_meshes.rig not in (None, original_rig)
+assert twin.sphere_meshes.display not in (None, original_display)
+assert elephant.sphere_meshes.rig == original_rig and len(original_display.objects) > 0
+assert np.abs(blender_scene.evaluated_positions(elephant) - original_shape).max() < tolerance
 print("test_levels: OK")
