@@ -42,7 +42,7 @@ class Hierarchy:
     `progress` is None, a Progress, or a callable f(fraction) -> bool (False cancels).
     """
     def __init__(self, vertices: np.ndarray, triangles: np.ndarray, sigma: float = 1.0,
-                 enrichment: float = 0.0, point_pull: float = 1e-3, prevent_flips: bool = True,
+                 enrichment: float = 0.0, point_pull: float = 1e-2, prevent_flips: bool = True,
                  progress: Union[None, Progress, Callable[[float], bool]] = None) -> None: ...
     @property
     def min_spheres(self) -> int: ...

@@ -33,3 +33,8 @@ if(SPHEREMESH_BUILD_PYTHON AND BLENDER_EXECUTABLE)
       TIMEOUT 300)
   endforeach()
 endif()
+
+# The command line's contract, run against the built binary.
+add_test(NAME cli_contract
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:spheremesh> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_contract PROPERTIES TIMEOUT 300)

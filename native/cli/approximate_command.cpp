@@ -19,6 +19,8 @@ const char kUsage[] =
     "  --sigma S     importance of curvature, default 1 (0: plain area weights)\n"
     "  --enrich EPS  neighbourhood enrichment distance as a fraction of the bounding-box\n"
     "                diagonal, default 0 (off); e.g. 0.02 lets thin shells become sheets\n"
+    "  --point-pull W  weight of the centre's pull toward its region (regularises tube fits),\n"
+    "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
@@ -29,7 +31,7 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 int run_approximate(int argc, char** argv) {
   return run_reporting_errors(kUsage, [&] {
-    const CommandLine args(argc, argv, {"--spheres", "--sigma", "--enrich", "-o"}, {"--stats", "--help"});
+    const CommandLine args(argc, argv, {"--spheres", "--sigma", "--enrich", "--point-pull", "-o"}, {"--stats", "--help"});
     if (args.has("--help")) {
       std::cout << kUsage << '\n';
       return 0;
@@ -40,6 +42,7 @@ int run_approximate(int argc, char** argv) {
     spheremesh::DecimationOptions options;
     options.sigma = args.number("--sigma", 1.0);
     options.enrichment = args.number("--enrich", 0.0);
+    options.point_pull = args.number("--point-pull", options.point_pull);
     const int spheres = args.integer("--spheres", 0);
 
     const auto start = std::chrono::steady_clock::now();

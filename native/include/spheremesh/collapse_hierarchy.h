@@ -15,7 +15,9 @@ namespace spheremesh {
 struct DecimationOptions {
   double sigma = 1.0;        // importance of curvature (paper §3.2); 0 = plain area weights
   double enrichment = 0.0;   // neighbourhood enrichment distance, fraction of the bbox diagonal
-  double point_pull = 1e-3;  // relative weight of the centre's pull toward its cell's vertex
+  // Weight of a pull of each sphere's centre toward its region's vertices, relative to the plane
+  // terms: keeps tube fits on the axis and chains on tubes (see docs/algorithm.md); 0 = plain SQEM.
+  double point_pull = 1e-2;
   bool prevent_flips = true; // reject collapses that flip a surviving triangle
   int target_spheres = 0;    // stop at this many spheres; 0 = record the whole hierarchy
 };

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""The command-line contract (CONTRACT.md): outputs, exit codes and one-line errors.
+
+    test_cli.py SPHEREMESH_BINARY SOURCE_DIR
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BINARY = sys.argv.pop(1)
+SOURCE = pathlib.Path(sys.argv.pop(1))
+ELEPHANT = str(SOURCE / "data" / "elephant.off")
+
+
+def run(*args):
+    return subprocess.run([BINARY, *args], capture_output=True, text=True, timeout=300)
+
+
+class Approximate(unittest.TestCase):
+    def test_writes_the_requested_sphere_mesh_as_json(self):
+        result = run("approximate", ELEPHANT, "--spheres", "45")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        document = json.loads(result.stdout)
+        self.assertEqual(document["format"], "spheremesh")
+        self.assertEqual(document["version"], 1)
+        self.assertEqual(len(document["spheres"]), 45)
+        for sphere in document["spheres"]:
+            self.assertEqual(len(sphere), 4)
+            self.assertGreaterEqual(sphere[3], 0.0)
+        for simplex in document["edges"] + document["triangles"]:
+            self.assertTrue(all(0 <= i < 45 for i in simplex))
+
+    def test_output_file_and_stats(self):
+        with tempfile.TemporaryDirectory() as folder:
+            out = pathlib.Path(folder) / "e.json"
+            result = run("approximate", ELEPHANT, "--spheres", "20", "--sigma", "0",
+                         "--enrich", "0.01", "-o", str(out), "--stats")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual(result.stdout, "")
+            self.assertIn("20 spheres", result.stderr)
+            self.assertEqual(len(json.loads(out.read_text())["spheres"]), 20)
+
+    def test_bad_input_is_one_line_naming_the_file(self):
+        for args, fragment in [
+            (("approximate", "/no/such.off", "--spheres", "5"), "/no/such.off"),
+            (("approximate", ELEPHANT, "--spheres", "0"), ELEPHANT),
+            (("approximate", ELEPHANT, "--spheres", "100000"), ELEPHANT),
+            (("approximate", ELEPHANT, "--spheres", "ten"), "--spheres"),
+            (("approximate", ELEPHANT), "--spheres"),
+            (("approximate", ELEPHANT, "--spheres", "5", "--bogus"), "--bogus"),
+            (("approximate", ELEPHANT, "--spheres", "5", "--sigma", "-1"), "sigma"),
+            (("frobnicate",), "frobnicate"),
+        ]:
+            with self.subTest(args=args):
+                result = run(*args)
+                self.assertNotEqual(result.returncode, 0)
+                first_line = result.stderr.splitlines()[0]
+                self.assertTrue(first_line.startswith("spheremesh: "), result.stderr)
+                self.assertIn(fragment, first_line)
+
+    def test_evaluate_reads_what_approximate_writes(self):
+        with tempfile.TemporaryDirectory() as folder:
+            out = pathlib.Path(folder) / "e.json"
+            self.assertEqual(run("approximate", ELEPHANT, "--spheres", "45", "-o", str(out)).returncode, 0)
+            result = run("evaluate", ELEPHANT, str(out), "--json", "--samples", "20000")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            figures = json.loads(result.stdout)
+            self.assertEqual(set(figures), {"hausdorff", "m12", "m21"})
+            self.assertTrue(0 < figures["m12"] <= figures["hausdorff"] < 20)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
