@@ -90,10 +90,26 @@ class Decimator {
   // normals face each other across empty space. A uniform grid keeps it near linear.
   void connect_nearby_vertices(double radius);
 
-  // One entry per alive node.
+  // One entry per alive node. Without flip checks each pair is scored once, for both ends.
   void seed_queue(bool check_flips) {
+    if (check_flips) {
+      for (int u = 0; u < node_count_; ++u)
+        if (merged_into_[u] < 0) scan_pairs(u, true);
+      return;
+    }
     for (int u = 0; u < node_count_; ++u)
-      if (merged_into_[u] < 0) scan_pairs(u, check_flips);
+      if (merged_into_[u] < 0) forget_pairs(u);
+    for (int u = 0; u < node_count_; ++u) {
+      if (merged_into_[u] >= 0) continue;
+      for (const int v : neighbours_[u]) {
+        if (v < u) continue;
+        const double cost = fit_pair(u, v).cost;
+        remember_pair(u, cost, v);
+        remember_pair(v, cost, u);
+      }
+    }
+    for (int u = 0; u < node_count_; ++u)
+      if (merged_into_[u] < 0) push_remembered_best(u);
   }
 
   // Collapses until `target` spheres remain or no pair is left, recording each collapse.
@@ -164,12 +180,7 @@ class Decimator {
   // pairs that flip nothing count; when every pair flips, u waits for a re-seed). New
   // neighbours learn their pair's cost, so that they need not rescan for it.
   void scan_pairs(int u, bool check_flips) {
-    PairMemory& memory = memory_[u];
-    std::fill(std::begin(memory.cost), std::end(memory.cost), std::numeric_limits<double>::infinity());
-    std::fill(std::begin(memory.partner), std::end(memory.partner), -1);
-    memory.newer_cost = std::numeric_limits<double>::infinity();
-    memory.newer_partner = -1;
-    memory.flips_skipped = false;
+    forget_pairs(u);
     for (const int v : neighbours_[u]) {
       const SphereFit fit = fit_pair(u, v);
       PairMemory& other = memory_[v];
@@ -177,20 +188,40 @@ class Decimator {
         other.newer_cost = fit.cost;
         other.newer_partner = u;
       }
-      if (!(fit.cost < memory.cost[PairMemory::kKept - 1])) continue;
+      if (!(fit.cost < memory_[u].cost[PairMemory::kKept - 1])) continue;
       if (check_flips && flips_a_triangle(u, v, fit.sphere.head<3>())) {
-        memory.flips_skipped = true;
+        memory_[u].flips_skipped = true;
         continue;
       }
-      int slot = PairMemory::kKept - 1;
-      for (; slot > 0 && fit.cost < memory.cost[slot - 1]; --slot) {
-        memory.cost[slot] = memory.cost[slot - 1];
-        memory.partner[slot] = memory.partner[slot - 1];
-      }
-      memory.cost[slot] = fit.cost;
-      memory.partner[slot] = v;
+      remember_pair(u, fit.cost, v);
     }
-    if (memory.partner[0] >= 0) push_entry(u, memory.cost[0], memory.partner[0]);
+    push_remembered_best(u);
+  }
+
+  void forget_pairs(int u) {
+    PairMemory& memory = memory_[u];
+    std::fill(std::begin(memory.cost), std::end(memory.cost), std::numeric_limits<double>::infinity());
+    std::fill(std::begin(memory.partner), std::end(memory.partner), -1);
+    memory.newer_cost = std::numeric_limits<double>::infinity();
+    memory.newer_partner = -1;
+    memory.flips_skipped = false;
+  }
+
+  // Keeps (cost, v) among u's cheapest pairs; the first met wins a tie.
+  void remember_pair(int u, double cost, int v) {
+    PairMemory& memory = memory_[u];
+    if (!(cost < memory.cost[PairMemory::kKept - 1])) return;
+    int slot = PairMemory::kKept - 1;
+    for (; slot > 0 && cost < memory.cost[slot - 1]; --slot) {
+      memory.cost[slot] = memory.cost[slot - 1];
+      memory.partner[slot] = memory.partner[slot - 1];
+    }
+    memory.cost[slot] = cost;
+    memory.partner[slot] = v;
+  }
+
+  void push_remembered_best(int u) {
+    if (memory_[u].partner[0] >= 0) push_entry(u, memory_[u].cost[0], memory_[u].partner[0]);
     else ++stamp_[u];
   }
 
