@@ -9,6 +9,11 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Rebuilds of a fresh clone (CI, a second build folder) reuse earlier compilations.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
 
 option(SPHEREMESH_BUILD_TESTS "Build the GoogleTest suite and register the CTest tests" ON)
 option(SPHEREMESH_BUILD_PYTHON "Build the pybind11 module and the Blender add-on" ON)
