@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -14,7 +15,8 @@ namespace spheremesh {
 
 namespace {
 
-constexpr int kBlockCells = 8;  // the narrow band is decided per block of 8³ cells
+constexpr int kBlockCells = 16;  // values are cached per block of 16³ cells
+constexpr int kLeafCells = 2;    // the narrow band is refined down to boxes of 2³ cells
 
 // The six tetrahedra of a cube as corner bit masks (x = 1, y = 2, z = 4): monotone paths from
 // corner 0 to corner 7, one per order of the axes.
@@ -36,22 +38,20 @@ class TetrahedraMesher {
  public:
   TetrahedraMesher(const SphereMeshDistance& distance, const Grid& grid) : distance_(distance), grid_(grid) {}
 
-  // Meshes the cells [start, start + size) of one block, given the signed distance at its
-  // (size + 1)³ grid points (x slowest).
-  void mesh_block(const std::array<int, 3>& start, const std::array<int, 3>& size,
-                  const std::vector<double>& values) {
-    auto local = [&](int i, int j, int k) { return (i * (size[1] + 1) + j) * (size[2] + 1) + k; };
-    for (int i = 0; i < size[0]; ++i)
-      for (int j = 0; j < size[1]; ++j)
-        for (int k = 0; k < size[2]; ++k) {
+  // Meshes the cells [start, start + size), reading corner values from `values`.
+  template <class GridValues>
+  void mesh_cells(const std::array<int, 3>& start, const std::array<int, 3>& size, GridValues& values) {
+    for (int i = start[0]; i < start[0] + size[0]; ++i)
+      for (int j = start[1]; j < start[1] + size[1]; ++j)
+        for (int k = start[2]; k < start[2] + size[2]; ++k) {
           std::array<double, 8> corner_value;
           int inside = 0;
           for (int c = 0; c < 8; ++c) {
-            corner_value[c] = values[local(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))];
+            corner_value[c] = values(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
             inside += corner_value[c] < 0.0;
           }
           if (inside == 0 || inside == 8) continue;
-          mesh_cube({start[0] + i, start[1] + j, start[2] + k}, corner_value);
+          mesh_cube({i, j, k}, corner_value);
         }
   }
 
@@ -127,7 +127,7 @@ class TetrahedraMesher {
   // The zero of the signed distance on segment [a, b] (values of opposite sign at its ends),
   // by regula falsi with the Illinois correction: superlinear, never leaves the bracket.
   Eigen::Vector3d surface_crossing(Eigen::Vector3d a, double value_a, Eigen::Vector3d b, double value_b) const {
-    const double tolerance = 1e-6 * grid_.cell;
+    const double tolerance = 1e-5 * grid_.cell;
     Eigen::Vector3d x = a;
     int last_side = 0;
     for (int iteration = 0; iteration < 8; ++iteration) {
@@ -154,6 +154,61 @@ class TetrahedraMesher {
   std::unordered_map<long long, int> vertex_of_edge_;
 };
 
+// Signed distances at the grid points of one block, evaluated on first use.
+class BlockValues {
+ public:
+  BlockValues(const SphereMeshDistance& distance, const Grid& grid) : distance_(distance), grid_(grid) {}
+
+  void reset(const std::array<int, 3>& start, const std::array<int, 3>& size) {
+    start_ = start;
+    size_ = size;
+    values_.assign(static_cast<size_t>(size[0] + 1) * (size[1] + 1) * (size[2] + 1),
+                   std::numeric_limits<double>::quiet_NaN());
+  }
+
+  double operator()(int i, int j, int k) {
+    double& value = values_[((i - start_[0]) * (size_[1] + 1) + (j - start_[1])) * (size_[2] + 1) + (k - start_[2])];
+    if (std::isnan(value)) value = distance_.signed_distance(grid_.point(i, j, k));
+    return value;
+  }
+
+ private:
+  const SphereMeshDistance& distance_;
+  const Grid& grid_;
+  std::array<int, 3> start_{}, size_{};
+  std::vector<double> values_;
+};
+
+// Octree descent over the cells [start, start + size): the distance is 1-Lipschitz, so a box
+// whose centre is farther from the surface than its half diagonal holds no crossing.
+void mesh_narrow_band(const SphereMeshDistance& distance, const Grid& grid, const std::array<int, 3>& start,
+                      const std::array<int, 3>& size, BlockValues& values, TetrahedraMesher& mesher) {
+  const Eigen::Vector3d half = 0.5 * grid.cell * Eigen::Vector3d(size[0], size[1], size[2]);
+  const double reach = half.norm() * (1.0 + 1e-9);
+  const double centre_distance = distance.signed_distance(grid.point(start[0], start[1], start[2]) + half, reach);
+  if (centre_distance >= reach || centre_distance < -reach) return;
+  if (size[0] <= kLeafCells && size[1] <= kLeafCells && size[2] <= kLeafCells) {
+    mesher.mesh_cells(start, size, values);
+    return;
+  }
+  std::array<int, 3> low_size, high_size;
+  for (int axis = 0; axis < 3; ++axis) {
+    low_size[axis] = size[axis] > kLeafCells ? size[axis] / 2 : size[axis];
+    high_size[axis] = size[axis] - low_size[axis];
+  }
+  for (int child = 0; child < 8; ++child) {
+    std::array<int, 3> child_start = start, child_size;
+    bool empty = false;
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool high = (child >> axis) & 1;
+      child_size[axis] = high ? high_size[axis] : low_size[axis];
+      if (high) child_start[axis] += low_size[axis];
+      empty |= child_size[axis] == 0;
+    }
+    if (!empty) mesh_narrow_band(distance, grid, child_start, child_size, values, mesher);
+  }
+}
+
 }  // namespace
 
 BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution) {
@@ -174,24 +229,14 @@ BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution) {
   result.cell_size = grid.cell;
 
   TetrahedraMesher mesher(distance, grid);
-  std::vector<double> values;
+  BlockValues values(distance, grid);
   std::array<int, 3> start, size;
   for (start[0] = 0; start[0] < grid.cells[0]; start[0] += kBlockCells)
     for (start[1] = 0; start[1] < grid.cells[1]; start[1] += kBlockCells)
       for (start[2] = 0; start[2] < grid.cells[2]; start[2] += kBlockCells) {
         for (int axis = 0; axis < 3; ++axis) size[axis] = std::min(kBlockCells, grid.cells[axis] - start[axis]);
-        // The distance is 1-Lipschitz: a block whose centre is farther from the surface than
-        // its half diagonal holds no crossing.
-        const Eigen::Vector3d half = 0.5 * grid.cell * Eigen::Vector3d(size[0], size[1], size[2]);
-        const Eigen::Vector3d centre = grid.point(start[0], start[1], start[2]) + half;
-        if (std::abs(distance.signed_distance(centre)) > half.norm() * (1.0 + 1e-9)) continue;
-        values.resize(static_cast<size_t>(size[0] + 1) * (size[1] + 1) * (size[2] + 1));
-        size_t n = 0;
-        for (int i = 0; i <= size[0]; ++i)
-          for (int j = 0; j <= size[1]; ++j)
-            for (int k = 0; k <= size[2]; ++k)
-              values[n++] = distance.signed_distance(grid.point(start[0] + i, start[1] + j, start[2] + k));
-        mesher.mesh_block(start, size, values);
+        values.reset(start, size);
+        mesh_narrow_band(distance, grid, start, size, values, mesher);
       }
   result.mesh = mesher.take_mesh();
   return result;

@@ -76,12 +76,20 @@ PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Eigen::Ve
       const Eigen::Vector3d w = core - c0;
       const double b1 = (g22 * w.dot(e1) - g12 * w.dot(e2)) / det;
       const double b2 = (g11 * w.dot(e2) - g12 * w.dot(e1)) / det;
-      if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0) {
+      const double b0 = 1.0 - b1 - b2;
+      if (b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0) {
         return from_core(point, core, r0 + b1 * dr1 + b2 * dr2, face_normal);
       }
+      // `core` minimises the (convex) function over the whole plane, so the minimum over the
+      // triangle lies on an edge whose side `core` is beyond: one with a negative coordinate.
+      PrimitiveDistance best{std::numeric_limits<double>::infinity(), point, point, 0.0};
+      if (b0 < 0.0) best = nearer(best, distance_to_round_cone(point, sphere1, sphere2));
+      if (b1 < 0.0) best = nearer(best, distance_to_round_cone(point, sphere0, sphere2));
+      if (b2 < 0.0) best = nearer(best, distance_to_round_cone(point, sphere0, sphere1));
+      return best;
     }
   }
-  // The minimum over the triangle lies on its boundary (the function is convex).
+  // No face plane: the minimum over the triangle lies on its boundary (the function is convex).
   return nearer(nearer(distance_to_round_cone(point, sphere0, sphere1),
                        distance_to_round_cone(point, sphere1, sphere2)),
                 distance_to_round_cone(point, sphere0, sphere2));
@@ -166,12 +174,12 @@ SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point) cons
   return {found.signed_distance, found.closest_point, primitives_[nearest]};
 }
 
-double SphereMeshDistance::signed_distance(const Eigen::Vector3d& point) const {
+double SphereMeshDistance::signed_distance(const Eigen::Vector3d& point, double upper_bound) const {
   double best = 0.0;
   closest_primitive(
       tree_, point,
       [&](int p) { return distance_to_primitive(sphere_mesh_, primitives_[p], point).signed_distance; },
-      best);
+      best, upper_bound);
   return best;
 }
 

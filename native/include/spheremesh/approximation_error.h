@@ -13,7 +13,8 @@ struct ErrorSampling {
 };
 
 /// Distances in the input's units. Means are over the area samples (area-weighted means over
-/// the surface); maxima over the area samples and the vertices.
+/// the surface); maxima over the area samples and the vertices. A maximum inside a triangle
+/// (possible: the union is not convex) is found only as closely as the samples fall.
 struct ApproximationError {
   double hausdorff = 0.0;                    // max of the two one-sided maxima
   double max_input_to_approximation = 0.0;

@@ -4,7 +4,7 @@
 // narrow band around the surface, with every vertex moved onto the exact surface along its
 // grid edge.
 //
-// Accuracy: every vertex lies on the exact boundary (to 1e-6 cell sizes); a triangle spans at
+// Accuracy: every vertex lies on the exact boundary (to 1e-5 cell sizes); a triangle spans at
 // most one grid cell, so no point of the mesh is farther than one cell diagonal from the
 // surface; on smooth parts the deviation is the chord sag, about cell² / (8 · radius). Features
 // thinner than a cell may be missed. Measured figures are in docs/measurement.md.

@@ -71,7 +71,10 @@ class SphereMeshDistance {
 
   /// The nearest primitive to `point` and the signed distance to it (see the file comment).
   SphereMeshClosest closest(const Eigen::Vector3d& point) const;
-  double signed_distance(const Eigen::Vector3d& point) const;
+  /// min(signed distance, upper_bound): a finite bound prunes the search (faster "is it at
+  /// least this far?" tests).
+  double signed_distance(const Eigen::Vector3d& point,
+                         double upper_bound = std::numeric_limits<double>::infinity()) const;
 
   const SphereMesh& sphere_mesh() const { return sphere_mesh_; }
   /// The primitives of the union, in the tree's numbering.

@@ -1,0 +1,88 @@
+// The measure on real meshes (DATA.md) against a second, independent way of computing it.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "spheremesh/approximation.h"
+#include "spheremesh/approximation_error.h"
+#include "spheremesh/boundary_mesh.h"
+#include "spheremesh/mesh_io.h"
+#include "spheremesh/sphere_mesh_distance.h"
+#include "spheremesh/surface_sampling.h"
+#include "spheremesh/triangle_mesh_distance.h"
+
+namespace spheremesh {
+namespace {
+
+std::string real_mesh_dir() {
+  if (const char* dir = std::getenv("SPHEREMESH_MESH_DIR")) return dir;
+  const char* home = std::getenv("HOME");
+  return std::string(home ? home : ".") + "/.cache/spheremesh/meshes";
+}
+
+struct RealMeshCase {
+  const char* file;
+  int spheres;
+};
+
+class MeasurementOnRealMeshes : public testing::TestWithParam<RealMeshCase> {};
+
+// The measure against a second way of computing it: input → approximation by brute force over
+// every primitive (no tree) for points outside the union, and the distance to a finer boundary
+// mesh for points inside; approximation → input from that finer boundary mesh taken as a plain
+// triangle mesh (no signed distance, no projection, another grid; the same sample count,
+// because maxima over samples of different densities differ by more than the bar). Both must
+// agree within 0.05% of the diagonal, the bar; this is what makes Table 1 trustworthy on
+// shapes with creases, thin parts and sheets. (Needles thinner than a cell are missing from
+// any boundary mesh, which is why outside points are not measured through one.)
+TEST_P(MeasurementOnRealMeshes, SphereMeshPathAgreesWithBruteForceAndDenseBoundaryMesh) {
+  const std::string path = real_mesh_dir() + "/" + GetParam().file;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " missing: run tools/fetch_meshes.py";
+  const Approximation approximation = approximate(read_mesh(path), GetParam().spheres, DecimationOptions{});
+  const TriangleMesh& input = approximation.prepared.mesh;
+  const SphereMesh& sphere_mesh = approximation.level.sphere_mesh;
+  const ApproximationError measured = measure_error(input, sphere_mesh, ErrorSampling{150000, 192});
+
+  const TriangleMesh dense_boundary = boundary_mesh(sphere_mesh, 384).mesh;
+  const ApproximationError dense = measure_error(input, dense_boundary, ErrorSampling{150000, 0});
+  const SphereMeshDistance primitives(sphere_mesh);
+  const TriangleMeshDistance to_dense_boundary(dense_boundary);
+  auto brute_force_distance = [&](const Eigen::Vector3d& p) {
+    double signed_distance = std::numeric_limits<double>::infinity();
+    for (const SphereMeshPrimitive& primitive : primitives.primitives())
+      signed_distance = std::min(signed_distance, distance_to_primitive(sphere_mesh, primitive, p).signed_distance);
+    return signed_distance >= 0.0 ? signed_distance : to_dense_boundary.closest(p).distance;
+  };
+  const Vertices samples = sample_surface(input, 150000);
+  double forward_mean = 0.0, forward_max = 0.0;
+  for (Eigen::Index s = 0; s < samples.rows(); ++s) {
+    const double d = brute_force_distance(samples.row(s).transpose());
+    forward_mean += d / samples.rows();
+    forward_max = std::max(forward_max, d);
+  }
+  for (Eigen::Index v = 0; v < input.vertices.rows(); ++v)
+    forward_max = std::max(forward_max, brute_force_distance(input.vertices.row(v).transpose()));
+
+  const double percent = 100.0 / measured.bounding_box_diagonal;
+  RecordProperty("hausdorff_percent", std::to_string(measured.hausdorff * percent));
+  RecordProperty("m12_percent", std::to_string(measured.mean_input_to_approximation * percent));
+  RecordProperty("m21_percent", std::to_string(measured.mean_approximation_to_input * percent));
+  EXPECT_NEAR(measured.max_input_to_approximation * percent, forward_max * percent, 0.05);
+  EXPECT_NEAR(measured.mean_input_to_approximation * percent, forward_mean * percent, 0.05);
+  EXPECT_NEAR(measured.max_approximation_to_input * percent, dense.max_approximation_to_input * percent, 0.05);
+  EXPECT_NEAR(measured.mean_approximation_to_input * percent, dense.mean_approximation_to_input * percent, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperModels, MeasurementOnRealMeshes,
+                         testing::Values(RealMeshCase{"elephant.off", 45}, RealMeshCase{"elk.off", 45},
+                                         RealMeshCase{"eight.off", 50}),
+                         [](const testing::TestParamInfo<RealMeshCase>& info) {
+                           std::string name = info.param.file;
+                           return name.substr(0, name.find('.'));
+                         });
+
+}  // namespace
+}  // namespace spheremesh
