@@ -112,3 +112,11 @@ def blend_skin(rest_vertices: np.ndarray, primitives: np.ndarray, weights: np.nd
                transforms: np.ndarray) -> np.ndarray:
     """Linear blend skinning: (n, 3) deformed vertices from rest (n, 3), the (n, K) output of
     SkinningSolver.weights and the (P, 3, 4) primitive transforms."""
+
+# --- Boundary mesh (native/include/spheremesh/boundary_mesh.h) ---
+
+def boundary_mesh(spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
+                  resolution: int = 64) -> tuple[np.ndarray, np.ndarray]:
+    """The closed surface of the union of spheres, round cones and slabs: (vertices (n, 3)
+    float64, triangles (m, 3) int32), outward. `resolution`: grid cells along the longest side
+    of the bounding box, in [2, 2048]; ValueError outside or on a bad sphere-mesh."""

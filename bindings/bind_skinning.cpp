@@ -30,18 +30,6 @@ Vertices prepared_positions(const PythonHierarchy& h, const Vertices& caller) {
   return prepared;
 }
 
-SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const IntArray& edges,
-                                   const IntArray& triangles) {
-  if (spheres.ndim() != 2 || spheres.shape(1) != 4)
-    throw py::value_error("spheres must be a (k, 4) array");
-  if (edges.ndim() != 2 || edges.shape(1) != 2) throw py::value_error("edges must be an (e, 2) array");
-  SphereMesh sphere_mesh;
-  sphere_mesh.spheres = Eigen::Map<const Spheres>(spheres.data(), spheres.shape(0), 4);
-  sphere_mesh.edges = Eigen::Map<const Edges>(edges.data(), edges.shape(0), 2);
-  sphere_mesh.triangles = triangles_from_array(triangles, "triangles");
-  return sphere_mesh;
-}
-
 py::tuple weights_of(const SkinningSolver& solver, const DoubleArray& spheres,
                      const IntArray& edges, const IntArray& triangles,
                      const IntArray& vertex_sphere, const DoubleArray& vertices, int max_influences) {
@@ -59,6 +47,18 @@ py::tuple weights_of(const SkinningSolver& solver, const DoubleArray& spheres,
 }
 
 }  // namespace
+
+SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const IntArray& edges,
+                                   const IntArray& triangles) {
+  if (spheres.ndim() != 2 || spheres.shape(1) != 4)
+    throw py::value_error("spheres must be a (k, 4) array");
+  if (edges.ndim() != 2 || edges.shape(1) != 2) throw py::value_error("edges must be an (e, 2) array");
+  SphereMesh sphere_mesh;
+  sphere_mesh.spheres = Eigen::Map<const Spheres>(spheres.data(), spheres.shape(0), 4);
+  sphere_mesh.edges = Eigen::Map<const Edges>(edges.data(), edges.shape(0), 2);
+  sphere_mesh.triangles = triangles_from_array(triangles, "triangles");
+  return sphere_mesh;
+}
 
 void bind_skinning(py::module_& m) {
   m.def("refit",

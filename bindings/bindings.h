@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "spheremesh/collapse_hierarchy.h"
+#include "spheremesh/sphere_mesh.h"
 #include "spheremesh/triangle_mesh.h"
 
 /// What Python holds as `Hierarchy`: the record plus the map from the caller's vertices to the
@@ -26,5 +27,11 @@ using IntArray = pybind11::array_t<int, pybind11::array::c_style | pybind11::arr
 spheremesh::Vertices vertices_from_array(const DoubleArray& array, const char* what);
 spheremesh::Triangles triangles_from_array(const IntArray& array, const char* what);
 
+/// A sphere-mesh from (k, 4) spheres, (e, 2) wire edges and (t, 3) triangles; ValueError on a
+/// wrong shape.
+spheremesh::SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const IntArray& edges,
+                                               const IntArray& triangles);
+
 void bind_approximation(pybind11::module_& module);
 void bind_skinning(pybind11::module_& module);
+void bind_boundary_mesh(pybind11::module_& module);
