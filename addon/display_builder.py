@@ -122,20 +122,22 @@ def remove_display(source):
     bpy.data.collections.remove(collection)
 
 
-def _remove_parts(collection):
+def _remove_parts(collection, parts=None):
+    """Deletes the display objects (of the given parts; all by default) and their meshes."""
     for obj in list(collection.objects):
+        if parts is not None and obj[DISPLAY_PART] not in parts:
+            continue
         mesh = obj.data
         bpy.data.objects.remove(obj)
         if mesh is not None and mesh.users == 0:
             bpy.data.meshes.remove(mesh)
 
 
-def build_display(source, spheres, edges, triangles, boundary=None):
-    """(Re)builds the display of `source` for one level.
+def build_display(source, spheres, edges, triangles):
+    """(Re)builds the display of `source` for one level, without its surface (set_boundary).
 
-    spheres: (k, 4) float centres and radii; edges: (e, 2) and triangles: (t, 3) sphere indices;
-    boundary: None or (vertices (n, 3), triangles (m, 3)) of the interpolated surface.
-    Parts with nothing to show (no edges, say) are left out. Returns the collection."""
+    spheres: (k, 4) float centres and radii; edges: (e, 2) and triangles: (t, 3) sphere indices.
+    Parts with nothing to show (no edges, say) are left out."""
     collection = _display_collection(source)
     _remove_parts(collection)
     spheres = np.asarray(spheres, dtype=np.float64).reshape(-1, 4)
@@ -147,12 +149,24 @@ def build_display(source, spheres, edges, triangles, boundary=None):
         parts.append(("edges", mesh_arrays.new_mesh(name + " Edges", *tubes_geometry(spheres, edges), smooth=True)))
     if len(triangles):
         parts.append(("triangles", mesh_arrays.new_mesh(name + " Triangles", spheres[:, :3], triangles)))
-    if boundary is not None:
-        parts.append(("boundary", mesh_arrays.new_mesh(name + " Surface", *boundary, smooth=True)))
     for part, mesh in parts:
         _add_part(collection, source, part, mesh)
     apply_visibility(source.sphere_meshes)
-    return collection
+
+
+def has_boundary(source):
+    collection = source.sphere_meshes.display
+    return collection is not None and any(obj[DISPLAY_PART] == "boundary" for obj in collection.objects)
+
+
+def set_boundary(source, vertices, triangles):
+    """Replaces the surface part of the display of `source` with the (n, 3) vertices and
+    (m, 3) triangles of the interpolated surface."""
+    collection = _display_collection(source)
+    _remove_parts(collection, parts={"boundary"})
+    _add_part(collection, source, "boundary",
+              mesh_arrays.new_mesh(source.name + " Surface", vertices, triangles, smooth=True))
+    apply_visibility(source.sphere_meshes)
 
 
 def apply_visibility(settings):

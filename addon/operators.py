@@ -7,11 +7,10 @@ change is Blender data, and the hierarchy's bytes follow undo (session_state.py)
 import threading
 
 import bpy
-import numpy as np
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper
 
-from . import _spheremesh, display_builder, export, mesh_arrays, rig_builder, session_state
+from . import _spheremesh, display_builder, export, levels, mesh_arrays, rig_builder, session_state
 from .display_builder import SOURCE_PROPERTY
 
 
@@ -47,48 +46,6 @@ def mesh_problem(obj):
     if len(obj.data.polygons) == 0:
         return f"Mesh '{obj.name}' has no faces to approximate"
     return None
-
-
-# The interpolated surface needs a binding of the geometry work's boundary_mesh (not on main
-# yet); until then the display shows spheres, edges and triangles only.
-BOUNDARY_AVAILABLE = hasattr(_spheremesh, "boundary_mesh")
-
-
-def _level_arrays(level):
-    return level.spheres, level.edges, level.triangles
-
-
-def show_level(source, session, sphere_count):
-    """Displays the level with `sphere_count` spheres and makes it the current level."""
-    level = session.hierarchy.level(sphere_count)
-    settings = source.sphere_meshes
-    boundary = None
-    if BOUNDARY_AVAILABLE:
-        boundary = _spheremesh.boundary_mesh(level.spheres, level.edges, level.triangles,
-                                             settings.boundary_resolution)
-    display_builder.build_display(source, *_level_arrays(level), boundary=boundary)
-    settings.current_level = sphere_count
-    settings["level_target"] = sphere_count
-
-
-def rig_level(source, session):
-    """Builds the rig of the current level with weights from the session's (cached) solver."""
-    settings = source.sphere_meshes
-    hierarchy = session.hierarchy
-    level = hierarchy.level(settings.current_level)
-    solver = session_state.skinning_solver(session)
-    primitives, weights = solver.weights(level.spheres, level.edges, level.triangles,
-                                         level.prepared_vertex_sphere, hierarchy.prepared_vertices,
-                                         max_influences=settings.max_influences)
-    # The engine works on the prepared (welded, cleaned) mesh: each Blender vertex takes its
-    # prepared vertex's weights; vertices the engine dropped (unreferenced) get none.
-    prepared_vertex = hierarchy.prepared_vertex
-    kept = prepared_vertex >= 0
-    vertex_primitives = np.full((len(prepared_vertex), primitives.shape[1]), -1, dtype=np.int32)
-    vertex_weights = np.zeros((len(prepared_vertex), primitives.shape[1]))
-    vertex_primitives[kept] = primitives[prepared_vertex[kept]]
-    vertex_weights[kept] = weights[prepared_vertex[kept]]
-    rig_builder.build_rig(source, *_level_arrays(level), vertex_primitives, vertex_weights)
 
 
 class _SessionOperator:
@@ -153,7 +110,7 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         settings.spheres, settings.sigma, settings.enrichment = self.spheres, self.sigma, self.enrichment
         rig_builder.remove_rig(source)  # its weights belong to the old hierarchy
         session_state.start_session(source, hierarchy)
-        show_level(source, session_state.session_of(source), self.spheres)
+        levels.show_level(source, session_state.session_of(source), self.spheres)
         if hierarchy.report:
             self.report({"INFO"}, hierarchy.report)
         return {"FINISHED"}
@@ -240,7 +197,7 @@ class SPHERE_MESHES_OT_build_rig(_SessionOperator, bpy.types.Operator):
         if session is None:
             return {"CANCELLED"}
         try:
-            rig_level(source, session)
+            levels.rig_level(source, session)
         except ValueError as error:
             self.report({"ERROR"}, f"'{source.name}': {error}")
             return {"CANCELLED"}
@@ -276,9 +233,9 @@ class SPHERE_MESHES_OT_set_level(_SessionOperator, bpy.types.Operator):
             # The posed shape becomes the rest shape of the new level's rig: nothing moves.
             rig_builder.remove_rig(source)
             mesh_arrays.set_vertex_positions(source.data, shape)
-        show_level(source, session, self.spheres)
+        levels.show_level(source, session, self.spheres)
         if rigged:
-            rig_level(source, session)
+            levels.rig_level(source, session)
         return {"FINISHED"}
 
 

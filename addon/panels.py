@@ -49,10 +49,10 @@ class SPHERE_MESHES_PT_main(bpy.types.Panel):
         display = layout.box()
         display.label(text="Display")
         toggles = display.grid_flow(columns=2, even_columns=True, align=True)
-        for name in ("show_spheres", "show_edges", "show_triangles"):
+        for name in ("show_spheres", "show_edges", "show_triangles", "show_boundary"):
             toggles.prop(settings, name, toggle=True)
-        if operators.BOUNDARY_AVAILABLE:
-            toggles.prop(settings, "show_boundary", toggle=True)
+        if settings.show_boundary:
+            display.prop(settings, "boundary_resolution")
         if settings.display is not None:
             display.operator(operators.SPHERE_MESHES_OT_remove_display.bl_idname, icon="TRASH")
 

@@ -6,7 +6,7 @@ this group holds what the artist chose and which level is shown.
 import bpy
 from bpy.props import BoolProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
 
-from . import display_builder
+from . import display_builder, levels, session_state
 
 
 def _clamp_level(settings, value):
@@ -27,6 +27,25 @@ def _update_visibility(settings, context):
     display_builder.apply_visibility(settings)
 
 
+def _build_boundary(settings):
+    source = settings.id_data
+    session = session_state.session_of(source)
+    if session is not None and settings.current_level:
+        levels.show_boundary(source, session)
+
+
+def _update_show_boundary(settings, context):
+    # The surface is built when first shown, not with every level.
+    if settings.show_boundary and not display_builder.has_boundary(settings.id_data):
+        _build_boundary(settings)
+    display_builder.apply_visibility(settings)
+
+
+def _update_boundary_resolution(settings, context):
+    if settings.show_boundary:
+        _build_boundary(settings)
+
+
 class SphereMeshSettings(bpy.types.PropertyGroup):
     # What to compute.
     spheres: IntProperty(name="Spheres", description="Number of spheres of the approximation",
@@ -40,9 +59,10 @@ class SphereMeshSettings(bpy.types.PropertyGroup):
     max_influences: IntProperty(name="Max Influences",
                                 description="Control primitives per vertex in the rig's weights",
                                 default=4, min=1, max=16)
-    boundary_resolution: IntProperty(name="Boundary Resolution",
-                                     description="Subdivision of the interpolated surface display",
-                                     default=16, min=4, max=64)
+    boundary_resolution: IntProperty(name="Surface Resolution",
+                                     description="Grid cells along the longest side for the "
+                                                 "interpolated surface display",
+                                     default=32, min=8, max=256, update=_update_boundary_resolution)
 
     # The session's state: written by the operators, shown read-only.
     session_key: StringProperty(name="Session", description="Identifies the stored hierarchy")
@@ -59,7 +79,9 @@ class SphereMeshSettings(bpy.types.PropertyGroup):
     show_spheres: BoolProperty(name="Spheres", default=True, update=_update_visibility)
     show_edges: BoolProperty(name="Edges", default=True, update=_update_visibility)
     show_triangles: BoolProperty(name="Triangles", default=True, update=_update_visibility)
-    show_boundary: BoolProperty(name="Surface", default=False, update=_update_visibility)
+    show_boundary: BoolProperty(name="Surface", description="The interpolated surface "
+                                "(built when shown: a few tenths of a second)",
+                                default=False, update=_update_show_boundary)
 
 
 def register_object_settings():

@@ -4,7 +4,8 @@ save the rigged .blend, render the sphere-mesh and the posed result, export glTF
     BLENDER_USER_SCRIPTS=$PWD/build/blender blender -b --factory-startup --addons sphere_meshes \
         --python-exit-code 1 --python tools/addon_demo.py -- [--out out/demo] [--spheres 45]
 
-Writes into the output folder: elephant_rigged.blend, sphere_mesh.png, posed.png, elephant.glb.
+Writes into the output folder: elephant_rigged.blend, sphere_mesh.png (spheres, edges,
+triangles), surface.png (the interpolated surface), posed.png, elephant.glb.
 """
 import argparse
 import math
@@ -43,14 +44,14 @@ def frame_camera(target):
     bpy.context.scene.camera = camera
 
 
-def render(path, visible):
-    """Renders with Workbench (material colours), showing only the objects in `visible`."""
+def render(path, visible, colour_type="MATERIAL"):
+    """Renders with Workbench (material colours by default), showing only `visible`."""
     scene = bpy.context.scene
     for obj in scene.objects:
         obj.hide_render = obj not in visible
     scene.render.engine = "BLENDER_WORKBENCH"
     scene.display.shading.light = "STUDIO"
-    scene.display.shading.color_type = "MATERIAL"
+    scene.display.shading.color_type = colour_type
     scene.display.shading.show_cavity = True
     scene.render.resolution_x, scene.render.resolution_y = 960, 720
     scene.render.film_transparent = False
@@ -63,6 +64,7 @@ def main():
     out = pathlib.Path(arguments.out).resolve()  # Blender wants absolute paths
     out.mkdir(parents=True, exist_ok=True)
     blender_scene.require_addon()
+    bpy.context.preferences.filepaths.save_version = 0  # no .blend1 next to the result
     blender_scene.empty_scene()
     elephant = blender_scene.load_mesh(arguments.mesh, name="elephant")
     elephant.rotation_euler.x = math.pi / 2  # the OFF file is Y-up; Blender is Z-up
@@ -77,15 +79,19 @@ def main():
     tip = handles[int(np.linalg.norm(centres - centres.mean(axis=0), axis=1).argmax())]
     size = blender_scene.bounding_box_diagonal(centres)
     lifted = tip.matrix_world.copy()
-    lifted.translation.z += 0.15 * size
+    lifted.translation.z += 0.25 * size
     tip.matrix_world = lifted
-    tip.rotation_euler.x += 0.6
+    tip.rotation_euler.x += 0.8
     bpy.context.view_layer.update()
 
     bpy.ops.wm.save_as_mainfile(filepath=str(out / "elephant_rigged.blend"))
     frame_camera(elephant)
-    display = list(elephant.sphere_meshes.display.objects)
-    render(out / "sphere_mesh.png", display)
+    settings = elephant.sphere_meshes
+    render(out / "sphere_mesh.png", list(settings.display.objects))
+    settings.boundary_resolution = 96
+    settings.show_boundary = True  # the interpolated surface, built when first shown
+    surface = [obj for obj in settings.display.objects if obj["sphere_meshes_display"] == "boundary"]
+    render(out / "surface.png", surface, colour_type="SINGLE")  # opaque, unlike the viewport's
     render(out / "posed.png", [elephant])
     blender_scene.make_active(elephant)
     bpy.ops.sphere_meshes.export(filepath=str(out / "elephant.glb"), file_format="GLTF")

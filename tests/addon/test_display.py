@@ -33,6 +33,17 @@ assert parts["spheres"].active_material.name == "Sphere Mesh Spheres"
 assert tuple(parts["triangles"].active_material.diffuse_color)[:3] == (0.10, 0.30, 0.90) or \
     np.allclose(parts["triangles"].active_material.diffuse_color[:3], (0.10, 0.30, 0.90))
 
+# The interpolated surface is built when first shown: a closed mesh around the spheres.
+assert "boundary" not in parts
+settings.show_boundary = True
+surface = next(obj for obj in collection.objects if obj["sphere_meshes_display"] == "boundary")
+assert len(surface.data.polygons) > 100 and not surface.hide_viewport
+surface_vertices = np.array([v.co for v in surface.data.vertices])
+assert (surface_vertices.min(axis=0) >= sphere_vertices.min(axis=0) - 0.02 * slack).all()
+assert (surface_vertices.max(axis=0) <= sphere_vertices.max(axis=0) + 0.02 * slack).all()
+settings.show_boundary = False
+assert surface.hide_viewport
+
 settings.show_spheres = False
 assert parts["spheres"].hide_viewport and parts["spheres"].hide_render
 settings.show_spheres = True
@@ -42,6 +53,8 @@ assert not parts["spheres"].hide_viewport
 assert bpy.ops.sphere_meshes.set_level(spheres=20) == {"FINISHED"}
 spheres_part = next(obj for obj in collection.objects if obj["sphere_meshes_display"] == "spheres")
 assert len(spheres_part.data.vertices) == 20 * 162 and settings.current_level == 20
+settings.show_boundary = True  # and the surface follows the level
+assert any(obj["sphere_meshes_display"] == "boundary" for obj in collection.objects)
 
 assert bpy.ops.sphere_meshes.remove_display() == {"FINISHED"}
 assert settings.display is None and not any(o.get("sphere_meshes_display") for o in bpy.data.objects)
