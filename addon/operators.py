@@ -4,6 +4,7 @@ Each checks its inputs first and reports an error with {'CANCELLED'} before chan
 native errors (ValueError from bad input) become reports. All are undoable: the data they
 change is Blender data, and the hierarchy's bytes follow undo (session_state.py).
 """
+import os
 import threading
 
 import bpy
@@ -306,8 +307,16 @@ class SPHERE_MESHES_OT_export(_SessionOperator, bpy.types.Operator, ExportHelper
         if source.sphere_meshes.rig is None:
             self.report({"ERROR"}, f"'{source.name}' has no rig to export: press Build Rig first")
             return {"CANCELLED"}
-        filepath = export.with_extension(self.filepath, self.file_format)
-        export.export_rig(context, source, filepath, self.file_format, self.limit_influences)
+        filepath = export.with_extension(bpy.path.abspath(self.filepath), self.file_format)
+        folder = os.path.dirname(filepath) or "."
+        if not os.path.isdir(folder):
+            self.report({"ERROR"}, f"Could not export '{source.name}': folder {folder} does not exist")
+            return {"CANCELLED"}
+        try:
+            export.export_rig(context, source, filepath, self.file_format, self.limit_influences)
+        except (OSError, RuntimeError) as error:  # an unwritable path, or the exporter's report
+            self.report({"ERROR"}, f"Could not export '{source.name}' to {filepath}: {error}")
+            return {"CANCELLED"}
         self.report({"INFO"}, f"Exported '{source.name}' to {filepath}")
         return {"FINISHED"}
 

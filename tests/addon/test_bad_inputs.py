@@ -67,6 +67,8 @@ fails(ops.set_level, ["not 43"], spheres=43)
 assert settings.current_level == 10
 fails(ops.export, ["build rig"], filepath="/tmp/never.glb", file_format="GLTF")
 fails(ops.remove_rig, ["no rig"])
+assert ops.build_rig() == {"FINISHED"}
+fails(ops.export, ["could not export"], filepath="/nonexistent-folder/rig.fbx", file_format="FBX")
 
 # Edit mode is not a state to build objects in.
 bpy.ops.object.mode_set(mode="EDIT")
