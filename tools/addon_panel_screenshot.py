@@ -27,8 +27,13 @@ def rigged_elephant():
     elephant.rotation_euler.x = math.pi / 2
     bpy.ops.sphere_meshes.approximate(spheres=45)
     bpy.ops.sphere_meshes.build_rig()
-    elephant.display_type = "WIRE"  # the spheres sit inside the mesh
-    blender_scene.make_active(elephant)
+    settings = elephant.sphere_meshes
+    settings.boundary_resolution = 64
+    settings.show_boundary = True
+    # The spheres sit inside the mesh: hide it and make a sphere handle active (the panel
+    # shows the session of the mesh a handle belongs to; a hidden object cannot be active).
+    elephant.hide_set(True)
+    blender_scene.make_active(blender_scene.sphere_handles(elephant)[0])
 
 
 def view3d():
@@ -46,16 +51,26 @@ def open_sidebar():
     with bpy.context.temp_override(window=window, area=area,
                                    region=next(r for r in area.regions if r.type == "WINDOW")):
         bpy.ops.view3d.view_axis(type="FRONT")
-        bpy.ops.view3d.view_selected()
+        bpy.ops.view3d.view_all()
     return 1.0
+
+
+def sidebar_centre():
+    """A point on the sidebar's first panel: with region overlap, the sidebar's empty part
+    passes events through to the viewport behind it."""
+    window, _, sidebar = view3d()
+    return window, sidebar.x + sidebar.width // 2, sidebar.y + sidebar.height - 40
+
+
+def hover_sidebar():
+    window, x, y = sidebar_centre()
+    window.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
 
 
 def next_tab():
     """Ctrl+Wheel-down over the sidebar: the next tab (Item, Tool, View, then ours). Ctrl is
-    pressed and released around each step, as a user would, or Blender takes one step only."""
-    window, _, sidebar = view3d()
-    x, y = sidebar.x + sidebar.width // 2, sidebar.y + sidebar.height // 2
-    window.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+    pressed and released around each step, as a user would."""
+    window, x, y = sidebar_centre()
     window.event_simulate(type="LEFT_CTRL", value="PRESS", x=x, y=y)
     window.event_simulate(type="WHEELDOWNMOUSE", value="PRESS", x=x, y=y, ctrl=True)
     window.event_simulate(type="LEFT_CTRL", value="RELEASE", x=x, y=y)
@@ -73,8 +88,9 @@ def screenshot():
 bpy.context.preferences.view.show_splash = False  # read after start-up scripts have run
 rigged_elephant()
 bpy.app.timers.register(open_sidebar, first_interval=1.0)
-# Half a second apart, found by trial: with gaps of two seconds only the first step landed.
-# Look at the PNG: on a busy machine a step can still be lost.
+# The pointer first, so that the sidebar is the active region when the wheel steps arrive;
+# steps half a second apart.
+bpy.app.timers.register(hover_sidebar, first_interval=2.5)
 for step in range(3):
-    bpy.app.timers.register(next_tab, first_interval=3.0 + 0.5 * step)
+    bpy.app.timers.register(next_tab, first_interval=3.5 + 0.5 * step)
 bpy.app.timers.register(screenshot, first_interval=6.0)
