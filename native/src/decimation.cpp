@@ -22,8 +22,8 @@ namespace {
 // stamp matches its node's (version stamps, no float comparison).
 //
 // Re-scoring is cheap: a pair's cost changes only when one of its nodes is merged away, so each
-// node remembers its few cheapest pairs and the cheapest pair with a node made since, and only
-// rescans all its neighbours when all of those are gone.
+// node remembers its few cheapest pairs (including those with nodes made since its scan) and
+// only rescans all its neighbours when all of those are gone.
 struct Candidate {
   double cost;
   int node, partner;
@@ -35,14 +35,16 @@ struct Candidate {
 };
 using CandidateQueue = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>>;
 
-// A node's cheapest pairs at its last scan, sorted, and the cheapest with a node made since.
+// A node's cheapest known pairs, sorted by cost: filled by its scans and by the scans of nodes
+// made next to it later. Pairs with merged partners are purged. Pairs that did not fit cost at
+// least `forgotten_floor`: a remembered pair cheaper than that is the node's best.
 struct PairMemory {
-  static constexpr int kKept = 3;
+  static constexpr int kKept = 4;
   double cost[kKept];
   int partner[kKept];
-  double newer_cost;
-  int newer_partner;
-  bool flips_skipped;  // the scan left out pairs that flipped then: the list is not complete
+  int count;
+  double forgotten_floor;
+  bool flips_skipped;  // a scan left out pairs that flipped then: rescan before trusting it
 };
 
 Normalization normalization_of(const Vertices& vertices) {
@@ -143,7 +145,7 @@ class Decimator {
         continue;
       }
       const int w = collapse(top.node, top.partner, fit, record);
-      scan_pairs(w, false);
+      scan_pairs(w, false, true);
       const int done = leaf_count_ - alive_count_;
       if (progress && done % 1024 == 0 && !progress(std::min(1.0, double(done) / total_work))) {
         throw Cancelled();
@@ -179,17 +181,14 @@ class Decimator {
   // Scores every pair of u, remembers the cheapest, pushes the best (with `check_flips`, only
   // pairs that flip nothing count; when every pair flips, u waits for a re-seed). New
   // neighbours learn their pair's cost, so that they need not rescan for it.
-  void scan_pairs(int u, bool check_flips) {
+  void scan_pairs(int u, bool check_flips, bool is_new = false) {
     forget_pairs(u);
     for (const int v : neighbours_[u]) {
       const SphereFit fit = fit_pair(u, v);
-      PairMemory& other = memory_[v];
-      if (fit.cost < other.newer_cost) {
-        other.newer_cost = fit.cost;
-        other.newer_partner = u;
-      }
-      if (!(fit.cost < memory_[u].cost[PairMemory::kKept - 1])) continue;
-      if (check_flips && flips_a_triangle(u, v, fit.sphere.head<3>())) {
+      // A new node's pairs are new to its neighbours too.
+      if (is_new) remember_pair(v, fit.cost, u);
+      if (check_flips && fit.cost < worst_remembered(u) &&
+          flips_a_triangle(u, v, fit.sphere.head<3>())) {
         memory_[u].flips_skipped = true;
         continue;
       }
@@ -199,19 +198,40 @@ class Decimator {
   }
 
   void forget_pairs(int u) {
+    memory_[u].count = 0;
+    memory_[u].forgotten_floor = std::numeric_limits<double>::infinity();
+    memory_[u].flips_skipped = false;
+  }
+
+  double worst_remembered(int u) const {
+    const PairMemory& memory = memory_[u];
+    return memory.count < PairMemory::kKept ? std::numeric_limits<double>::infinity()
+                                            : memory.cost[PairMemory::kKept - 1];
+  }
+
+  // Drops remembered pairs whose partner has been merged away, keeping the order.
+  void purge_merged(int u) {
     PairMemory& memory = memory_[u];
-    std::fill(std::begin(memory.cost), std::end(memory.cost), std::numeric_limits<double>::infinity());
-    std::fill(std::begin(memory.partner), std::end(memory.partner), -1);
-    memory.newer_cost = std::numeric_limits<double>::infinity();
-    memory.newer_partner = -1;
-    memory.flips_skipped = false;
+    int kept = 0;
+    for (int i = 0; i < memory.count; ++i) {
+      if (merged_into_[memory.partner[i]] >= 0) continue;
+      memory.cost[kept] = memory.cost[i];
+      memory.partner[kept++] = memory.partner[i];
+    }
+    memory.count = kept;
   }
 
   // Keeps (cost, v) among u's cheapest pairs; the first met wins a tie.
   void remember_pair(int u, double cost, int v) {
+    purge_merged(u);
     PairMemory& memory = memory_[u];
-    if (!(cost < memory.cost[PairMemory::kKept - 1])) return;
-    int slot = PairMemory::kKept - 1;
+    if (memory.count == PairMemory::kKept) {
+      const double dropped = std::max(cost, memory.cost[PairMemory::kKept - 1]);
+      memory.forgotten_floor = std::min(memory.forgotten_floor, dropped);
+      if (!(cost < memory.cost[PairMemory::kKept - 1])) return;
+      --memory.count;
+    }
+    int slot = memory.count++;
     for (; slot > 0 && cost < memory.cost[slot - 1]; --slot) {
       memory.cost[slot] = memory.cost[slot - 1];
       memory.partner[slot] = memory.partner[slot - 1];
@@ -221,35 +241,23 @@ class Decimator {
   }
 
   void push_remembered_best(int u) {
-    if (memory_[u].partner[0] >= 0) push_entry(u, memory_[u].cost[0], memory_[u].partner[0]);
+    if (memory_[u].count > 0) push_entry(u, memory_[u].cost[0], memory_[u].partner[0]);
     else ++stamp_[u];
   }
 
-  // u's best partner was merged away: its next best is in its memory unless all of those are
-  // gone too. (A remembered partner still alive is unchanged, so is its cost.)
+  // u's best partner was merged away: its next best is the cheapest remembered pair still alive
+  // (an alive partner is unchanged, so is its cost) if that is cheaper than every forgotten pair;
+  // otherwise, rescan.
   void rescore(int u) {
+    purge_merged(u);
     const PairMemory& memory = memory_[u];
-    int kept = 0;
-    while (kept < PairMemory::kKept && memory.partner[kept] >= 0 && merged_into_[memory.partner[kept]] >= 0) ++kept;
-    const bool old_known = kept < PairMemory::kKept && memory.partner[kept] >= 0;
-    const bool newer_known = memory.newer_partner < 0 || merged_into_[memory.newer_partner] < 0;
-    // A cheaper pair may hide among those the memory does not hold: scan them all again.
-    if (!newer_known || memory.flips_skipped || (!old_known && kept == PairMemory::kKept)) {
+    const bool known = memory.count > 0 && memory.cost[0] < memory.forgotten_floor;
+    const bool nothing_left = memory.count == 0 && memory.forgotten_floor == std::numeric_limits<double>::infinity();
+    if (memory.flips_skipped || !(known || nothing_left)) {
       scan_pairs(u, false);
       return;
     }
-    double cost = std::numeric_limits<double>::infinity();
-    int partner = -1;
-    if (old_known) {
-      cost = memory.cost[kept];
-      partner = memory.partner[kept];
-    }
-    if (memory.newer_partner >= 0 && memory.newer_cost < cost) {
-      cost = memory.newer_cost;
-      partner = memory.newer_partner;
-    }
-    if (partner >= 0) push_entry(u, cost, partner);
-    else ++stamp_[u];
+    push_remembered_best(u);
   }
 
   // Would moving u and v to `centre` turn a surviving triangle of the complex over?
