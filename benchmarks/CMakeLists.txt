@@ -4,3 +4,8 @@ find_package(meshoptimizer REQUIRED)
 
 add_executable(decimation_benchmark decimation_benchmark.cpp)
 target_link_libraries(decimation_benchmark PRIVATE spheremesh_core meshoptimizer::meshoptimizer)
+
+# Issue 4's figures: factorisation, weights, level switch and refit, beside their goals.
+#   build/benchmarks/skinning_benchmark ~/.cache/spheremesh/meshes
+add_executable(skinning_benchmark skinning_benchmark.cpp)
+target_link_libraries(skinning_benchmark PRIVATE spheremesh_core)

@@ -1,0 +1,191 @@
+// Prints, in one run, the rig's figures (issue 4) beside their goals:
+//   - on a ~100k-vertex mesh at 50 spheres: the factorisation of (L + lambda M), all weights
+//     of that level, and one level switch (another level's extraction and weights, no refactor);
+//   - the refit of a ~200k-vertex hierarchy (median of several runs).
+// The meshes are real meshes of the cache made finer by midpoint subdivision (which keeps their
+// shape exactly, so the sphere-meshes stay those of the original).
+//
+//   skinning_benchmark [MESH_DIR] [--repeat N]     (MESH_DIR default ~/.cache/spheremesh/meshes)
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "spheremesh/collapse_hierarchy.h"
+#include "spheremesh/decimation.h"
+#include "spheremesh/hierarchy_refit.h"
+#include "spheremesh/mesh_io.h"
+#include "spheremesh/mesh_preparation.h"
+#include "spheremesh/skinning_weights.h"
+#include "spheremesh/vertex_quadrics.h"
+
+namespace {
+
+using namespace spheremesh;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (all threads), in ms: with the wall time it tells a slow run
+// from a run that waited for a core.
+double process_cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+struct Timing {
+  double wall_ms;
+  double cpu_ms;
+};
+
+// Medians of `repeat` runs of f (the machine is shared: the median shrugs off a run that lost
+// its core).
+template <typename F>
+Timing median_timing(int repeat, F&& f) {
+  std::vector<double> wall, cpu;
+  for (int i = 0; i < repeat; ++i) {
+    const double cpu_start = process_cpu_ms();
+    const auto start = Clock::now();
+    f();
+    wall.push_back(ms_since(start));
+    cpu.push_back(process_cpu_ms() - cpu_start);
+  }
+  const auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  return {median(wall), median(cpu)};
+}
+
+// One row of the figures table; goal_ms <= 0 for a figure without a goal.
+void print_figure(const char* what, const Timing& timing, double goal_ms) {
+  if (goal_ms > 0)
+    std::printf("%-46s %9.1f %9.1f %8.0f %7s\n", what, timing.wall_ms, timing.cpu_ms, goal_ms,
+                timing.wall_ms < goal_ms ? "ok" : "MISSED");
+  else
+    std::printf("%-46s %9.1f %9.1f %8s %7s\n", what, timing.wall_ms, timing.cpu_ms, "-", "");
+}
+
+// One step of midpoint subdivision: every triangle into four, a new vertex at each edge's
+// midpoint (shared by the edge's two triangles). #V + #E vertices, 4 #F triangles.
+TriangleMesh midpoint_subdivision(const TriangleMesh& mesh) {
+  const Eigen::Index n = mesh.vertices.rows();
+  std::unordered_map<std::int64_t, int> edge_midpoint;
+  edge_midpoint.reserve(2 * mesh.triangles.rows());
+  std::vector<Eigen::Vector3d> midpoints;
+  const auto midpoint = [&](int a, int b) {
+    const std::int64_t key = std::int64_t(std::min(a, b)) * n + std::max(a, b);
+    const auto [it, inserted] = edge_midpoint.try_emplace(key, static_cast<int>(n + midpoints.size()));
+    if (inserted) midpoints.push_back(0.5 * (mesh.vertices.row(a) + mesh.vertices.row(b)).transpose());
+    return it->second;
+  };
+  TriangleMesh finer;
+  finer.triangles.resize(4 * mesh.triangles.rows(), 3);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const int a = mesh.triangles(t, 0), b = mesh.triangles(t, 1), c = mesh.triangles(t, 2);
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    finer.triangles.row(4 * t + 0) << a, ab, ca;
+    finer.triangles.row(4 * t + 1) << b, bc, ab;
+    finer.triangles.row(4 * t + 2) << c, ca, bc;
+    finer.triangles.row(4 * t + 3) << ab, bc, ca;
+  }
+  finer.vertices.resize(n + static_cast<Eigen::Index>(midpoints.size()), 3);
+  finer.vertices.topRows(n) = mesh.vertices;
+  for (size_t i = 0; i < midpoints.size(); ++i) finer.vertices.row(n + i) = midpoints[i].transpose();
+  return finer;
+}
+
+// The cached mesh, prepared and subdivided until it has at least `min_vertices` vertices.
+TriangleMesh subdivided_mesh(const std::string& path, Eigen::Index min_vertices) {
+  TriangleMesh mesh = prepare_mesh(read_mesh(path)).mesh;
+  while (mesh.vertices.rows() < min_vertices) mesh = midpoint_subdivision(mesh);
+  return mesh;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir = std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/spheremesh/meshes";
+  int repeat = 5;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else dir = arg;
+  }
+  // fandisk (6475 vertices) subdivides to 103k; refined_elephant (44460) to 178k.
+  const std::string skinning_mesh_path = dir + "/fandisk.off";
+  const std::string refit_mesh_path = dir + "/refined_elephant.off";
+  for (const std::string& path : {skinning_mesh_path, refit_mesh_path})
+    if (!std::filesystem::exists(path)) {
+      std::printf("%s missing (run tools/fetch_meshes.py)\n", path.c_str());
+      return 1;
+    }
+  constexpr int kSpheres = 50;
+  constexpr int kSwitchSpheres = 60;
+  constexpr int kMaxInfluences = 4;
+
+  if (std::FILE* load = std::fopen("/proc/loadavg", "r")) {
+    double one_minute = 0;
+    if (std::fscanf(load, "%lf", &one_minute) == 1)
+      std::printf("load average %.1f on %u hardware threads (wall > cpu / threads: the run waited)\n",
+                  one_minute, std::thread::hardware_concurrency());
+    std::fclose(load);
+  }
+
+  // Skinning on ~100k vertices.
+  const TriangleMesh mesh = subdivided_mesh(skinning_mesh_path, 100000);
+  auto start = Clock::now();
+  const CollapseHierarchy hierarchy = build_hierarchy(mesh, DecimationOptions{});
+  const double hierarchy_ms = ms_since(start);
+  const SphereMeshLevel level = extract_level(hierarchy, kSpheres);
+  std::printf("skinning mesh: fandisk.off subdivided, %lld vertices, %lld triangles "
+              "(hierarchy built in %.0f ms)\n",
+              static_cast<long long>(mesh.vertices.rows()), static_cast<long long>(mesh.triangles.rows()),
+              hierarchy_ms);
+  std::printf("level: %d spheres, %lld wire edges, %lld triangles = %d control primitives, "
+              "K = %d influences\n\n",
+              kSpheres, static_cast<long long>(level.sphere_mesh.edges.rows()),
+              static_cast<long long>(level.sphere_mesh.triangles.rows()),
+              control_primitive_count(level.sphere_mesh), kMaxInfluences);
+
+  std::printf("%-46s %9s %9s %8s %7s\n", "figure (median of runs)", "wall_ms", "cpu_ms", "goal_ms", "");
+  print_figure("factorisation of L + lambda M",
+               median_timing(std::max(1, repeat / 2), [&] { SkinningSolver solver(mesh); }), 0);
+  const SkinningSolver solver(mesh);
+  print_figure("all weights at 50 spheres", median_timing(repeat, [&] {
+                 solver.weights(level, mesh.vertices, kMaxInfluences);
+               }), 1000);
+  print_figure("level switch to 60 spheres (no refactor)", median_timing(repeat, [&] {
+                 const SphereMeshLevel other = extract_level(hierarchy, kSwitchSpheres);
+                 solver.weights(other, mesh.vertices, kMaxInfluences);
+               }), 300);
+
+  // Refit of a ~200k-vertex hierarchy to its own (undeformed) mesh: the same work as after a
+  // deformation, since the refit has no early exit. Its leaf ingredients are timed alone too.
+  const TriangleMesh refit_mesh = subdivided_mesh(refit_mesh_path, 150000);
+  CollapseHierarchy refit_hierarchy_copy = build_hierarchy(refit_mesh, DecimationOptions{});
+  char label[80];
+  std::snprintf(label, sizeof label, "refit, %lld-vertex hierarchy",
+                static_cast<long long>(refit_mesh.vertices.rows()));
+  print_figure(label, median_timing(2 * repeat + 1, [&] {
+                 refit_hierarchy(refit_hierarchy_copy, refit_mesh.vertices);
+               }), 20);
+  print_figure("  of which leaf quadrics (vertex_quadrics)", median_timing(2 * repeat + 1, [&] {
+                 vertex_quadrics(refit_mesh, refit_hierarchy_copy.importance,
+                                 refit_hierarchy_copy.options.point_pull);
+               }), 0);
+  print_figure("  of which leaf widths (vertex_widths)", median_timing(2 * repeat + 1, [&] {
+                 vertex_widths(refit_mesh);
+               }), 0);
+  return 0;
+}
