@@ -11,18 +11,36 @@
 #include "spheremesh/sphere_mesh_distance.h"
 #include "supernodal_cholesky.h"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace spheremesh {
 
 struct SkinningSolver::Factorization {
-  explicit Factorization(const Eigen::SparseMatrix<double>& system) : cholesky(system) {}
+  explicit Factorization(const Eigen::SparseMatrix<double>& system) : cholesky(system) {
+    const int* permutation = cholesky.permutation();
+    permuted_row.resize(cholesky.size());
+    for (Eigen::Index k = 0; k < cholesky.size(); ++k) permuted_row[permutation[k]] = static_cast<int>(k);
+  }
   SupernodalCholesky cholesky;
+  std::vector<int> permuted_row;  // per vertex, its row in the factor's ordering
 };
 
 namespace {
 
-// Columns solved together: wide enough for the supernodal solve's dense kernels to run near
-// their peak, narrow enough to keep the #V x block buffers small.
-constexpr int kSolveBlock = 32;
+// Columns solved together, at most: wide enough for the supernodal solve's dense kernels to
+// run near their peak, narrow enough to keep the #V x block buffers small and each block's
+// regions close together (see solve_order).
+constexpr int kMaxSolveBlock = 32;
+
+int worker_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
 
 // Primitives incident to each sphere, as offsets + data (CSR): wire edges and triangles only.
 struct SphereIncidence {
@@ -92,34 +110,69 @@ void check_solver_mesh(const TriangleMesh& mesh, double spread) {
     throw InputError("skinning: spread must be finite and positive, got " + std::to_string(spread));
 }
 
-// Keeps each vertex's `k` largest weights, sorted, in row-major #V x k buffers.
+// Keeps each row's `k` largest weights, sorted, in row-major buffers (rows: vertices in the
+// factor's ordering). Equal weights rank by primitive index, so the result does not depend
+// on the order of the offers.
 struct StrongestInfluences {
   int k;
   SkinningWeights kept;
 
-  StrongestInfluences(Eigen::Index vertex_count, int k_) : k(k_) {
-    kept.primitives.setConstant(vertex_count, k, -1);
-    kept.weights.setZero(vertex_count, k);
+  StrongestInfluences(Eigen::Index row_count, int k_) : k(k_) {
+    kept.primitives.setConstant(row_count, k, -1);
+    kept.weights.setZero(row_count, k);
   }
-  void offer(Eigen::Index vertex, int primitive, double weight) {
-    int* primitives = kept.primitives.row(vertex).data();
-    double* weights = kept.weights.row(vertex).data();
-    if (!(weight > weights[k - 1])) return;
+  void offer(Eigen::Index row, int primitive, double weight) {
+    int* primitives = kept.primitives.row(row).data();
+    double* weights = kept.weights.row(row).data();
+    const auto ranks_before = [&](int slot) {
+      return weight > weights[slot] || (weight == weights[slot] && primitive < primitives[slot]);
+    };
+    // Most offers lose to the weakest kept one: test that first. Zero and negative weights
+    // never enter (an empty slot holds weight 0, index -1).
+    if (weight < weights[k - 1] || !(weight > 0.0) || !ranks_before(k - 1)) return;
     int slot = k - 1;
-    for (; slot > 0 && weights[slot - 1] < weight; --slot) {
+    for (; slot > 0 && ranks_before(slot - 1); --slot) {
       weights[slot] = weights[slot - 1];
       primitives[slot] = primitives[slot - 1];
     }
     weights[slot] = weight;
     primitives[slot] = primitive;
   }
-  void renormalise() {
-    for (Eigen::Index i = 0; i < kept.weights.rows(); ++i) {
-      const double sum = kept.weights.row(i).sum();
-      kept.weights.row(i) /= sum;  // sum > 0: a vertex's full weights sum to 1
+  // Rows back in vertex order, each renormalised (sum > 0: a vertex's full weights sum to 1).
+  SkinningWeights renormalised_by_vertex(const std::vector<int>& permuted_row) const {
+    SkinningWeights by_vertex;
+    by_vertex.primitives.resize(kept.primitives.rows(), k);
+    by_vertex.weights.resize(kept.weights.rows(), k);
+    for (Eigen::Index i = 0; i < by_vertex.weights.rows(); ++i) {
+      const int row = permuted_row[i];
+      by_vertex.primitives.row(i) = kept.primitives.row(row);
+      by_vertex.weights.row(i) = kept.weights.row(row) / kept.weights.row(row).sum();
     }
+    return by_vertex;
   }
 };
+
+// The primitives worth a solve, in an order whose consecutive runs (the solve's blocks) have
+// regions close together. A primitive closest to no vertex has an all-zero right side, hence weight 0
+// everywhere, and is left out. The others are sorted by the mean factor-ordering row of their
+// region: nested dissection numbers compact patches contiguously, so a block's regions share
+// few supernodes and the forward solve skips most of the rest.
+std::vector<int> solve_order(const std::vector<int>& closest, const std::vector<int>& permuted_row,
+                             int primitive_count) {
+  std::vector<double> row_sum(primitive_count, 0.0);
+  std::vector<int> region_size(primitive_count, 0);
+  for (size_t i = 0; i < closest.size(); ++i) {
+    row_sum[closest[i]] += permuted_row[i];
+    ++region_size[closest[i]];
+  }
+  std::vector<int> order;
+  for (int j = 0; j < primitive_count; ++j)
+    if (region_size[j] > 0) order.push_back(j);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return row_sum[a] / region_size[a] < row_sum[b] / region_size[b];
+  });
+  return order;
+}
 
 }  // namespace
 
@@ -135,6 +188,7 @@ std::vector<int> closest_control_primitives(const Vertices& vertices,
   const SphereIncidence incidence = sphere_incidence(sphere_mesh);
   const double tie = 1e-9 * bounding_box_diagonal(vertices);
   std::vector<int> closest(vertices.rows());
+#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < vertices.rows(); ++i) {
     const Eigen::Vector3d x = vertices.row(i).transpose();
     const int sphere = level.vertex_sphere[i];
@@ -240,22 +294,49 @@ SkinningWeights SkinningSolver::weights(const SphereMeshLevel& level, const Vert
   const int primitive_count = control_primitive_count(level.sphere_mesh);
   const int k = max_influences == 0 ? primitive_count : std::min(max_influences, primitive_count);
 
-  // Blocks of right-hand sides; each column offers its (clamped) weights to the top-k.
-  StrongestInfluences strongest(n, k);
-  RowMajorBlock right_side(n, kSolveBlock), work;
-  for (int first = 0; first < primitive_count; first += kSolveBlock) {
-    const int count = std::min(kSolveBlock, primitive_count - first);
-    right_side.setZero(n, count);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const int column = closest[i] - first;
-      if (column >= 0 && column < count) right_side(i, column) = mass_[i];
-    }
-    factorization_->cholesky.solve_in_place(right_side, work);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (int c = 0; c < count; ++c) strongest.offer(i, first + c, right_side(i, c));
+  const std::vector<int>& permuted_row = factorization_->permuted_row;
+  const std::vector<int> order = solve_order(closest, permuted_row, primitive_count);
+  const int solved = static_cast<int>(order.size());
+  // Rounds of one block per worker: each solves its block, then all offer the round's
+  // columns to the top-k, split by rows. Offers rank independently of their order, so the
+  // result is the same for any number of workers. Blocks are sized so that every round is
+  // full (145 primitives on 2 workers: 6 blocks of 25, not 5 of 32 with one worker idle).
+  const int workers = std::max(1, std::min(worker_count(), solved));
+  const int rounds = (solved + workers * kMaxSolveBlock - 1) / (workers * kMaxSolveBlock);
+  const int block_width = std::max(1, (solved + rounds * workers - 1) / std::max(1, rounds * workers));
+  const int block_count = (solved + block_width - 1) / block_width;
+  std::vector<int> block_of(primitive_count, -1);
+  std::vector<int> column_of(primitive_count, -1);
+  for (int a = 0; a < solved; ++a) {
+    block_of[order[a]] = a / block_width;
+    column_of[order[a]] = a % block_width;
   }
-  strongest.renormalise();
-  return std::move(strongest.kept);
+  std::vector<RowMajorBlock> blocks(workers);
+  std::vector<SupernodalCholesky::Scratch> scratch(workers);
+  StrongestInfluences strongest(n, k);
+#pragma omp parallel num_threads(workers)
+  for (int round_first = 0; round_first < block_count; round_first += workers) {
+    const int round_size = std::min(workers, block_count - round_first);
+#pragma omp for schedule(static, 1)
+    for (int b = 0; b < round_size; ++b) {
+      const int block = round_first + b;
+      const int columns = std::min(block_width, solved - block * block_width);
+      RowMajorBlock& right_side = blocks[b];
+      right_side.setZero(n, columns);
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (block_of[closest[i]] == block) right_side(permuted_row[i], column_of[closest[i]]) = mass_[i];
+      factorization_->cholesky.solve_permuted_in_place(right_side, scratch[b]);
+    }
+#pragma omp for schedule(static)
+    for (Eigen::Index row = 0; row < n; ++row)
+      for (int b = 0; b < round_size; ++b) {
+        const int* primitives = order.data() + (round_first + b) * block_width;
+        const double* solution = blocks[b].row(row).data();
+        const int columns = static_cast<int>(blocks[b].cols());
+        for (int c = 0; c < columns; ++c) strongest.offer(row, primitives[c], solution[c]);
+      }
+  }
+  return strongest.renormalised_by_vertex(permuted_row);
 }
 
 SkinningWeights skinning_weights(const TriangleMesh& mesh, const SphereMeshLevel& level,

@@ -1,9 +1,11 @@
 #pragma once
-// Sparse Cholesky for many right-hand sides: CHOLMOD's supernodal factorisation (AMD/METIS
-// ordering), with the triangular solves done here, supernode by supernode, through Eigen's
-// dense kernels on row-major blocks of right-hand sides. Debian's CHOLMOD runs its own solve
-// on the reference BLAS, which is 10x slower than Eigen's GEMM on this kind of block
-// (benchmarks/skinning_benchmark.cpp measures both). Private to the library.
+// Sparse Cholesky for many right-hand sides: CHOLMOD's supernodal factorisation under a
+// nested-dissection (METIS) ordering, with the triangular solves done here, supernode by
+// supernode, through Eigen's dense kernels on row-major blocks of right-hand sides. Debian's
+// CHOLMOD runs its own solve on the reference BLAS, several times slower than Eigen's GEMM on
+// this kind of block (docs/skinning.md has the measured comparison). Private to the library.
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
@@ -25,14 +27,34 @@ class SupernodalCholesky {
   SupernodalCholesky& operator=(const SupernodalCholesky&) = delete;
 
   Eigen::Index size() const { return size_; }
-  /// Overwrites the n x m right-hand sides with the solutions of matrix * X = B. Thread-safe
-  /// (the factor is only read); `work` is scratch of any shape, resized as needed.
+
+  /// The fill-reducing ordering, size() entries: row k of the factored system is row
+  /// permutation()[k] of the matrix. Nested dissection numbers each compact patch of the mesh
+  /// contiguously, which solve_permuted_in_place exploits.
+  const int* permutation() const;
+
+  /// Scratch of one solve; reuse it across solves to avoid allocations.
+  struct Scratch {
+    RowMajorBlock below;                       // rows a supernode updates outside itself
+    std::vector<unsigned char> live_supernode;  // forward pass: does it hold a non-zero?
+  };
+
+  /// Solves in the factor's ordering: on entry row k of the n x m `rhs` is row
+  /// permutation()[k] of B, on exit the same row of X = matrix^-1 B. The forward pass skips
+  /// the supernodes that neither hold nor receive a non-zero of B, so right-hand sides
+  /// supported on one patch cost little more than the (dense) backward pass. Thread-safe (the
+  /// factor is only read).
+  void solve_permuted_in_place(RowMajorBlock& rhs, Scratch& scratch) const;
+
+  /// The same in the matrix's own ordering: overwrites rhs (n x m) with matrix^-1 rhs. `work`
+  /// is scratch of any shape, resized as needed. Thread-safe.
   void solve_in_place(RowMajorBlock& rhs, RowMajorBlock& work) const;
 
  private:
   Eigen::Index size_ = 0;
   cholmod_common_struct* common_ = nullptr;
   cholmod_factor_struct* factor_ = nullptr;
+  std::vector<int> row_supernode_;  // per permuted row, the supernode whose columns hold it
 };
 
 }  // namespace spheremesh
