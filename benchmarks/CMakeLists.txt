@@ -8,4 +8,6 @@ target_link_libraries(decimation_benchmark PRIVATE spheremesh_core meshoptimizer
 # Issue 4's figures: factorisation, weights, level switch and refit, beside their goals.
 #   build/benchmarks/skinning_benchmark ~/.cache/spheremesh/meshes
 add_executable(skinning_benchmark skinning_benchmark.cpp)
-target_link_libraries(skinning_benchmark PRIVATE spheremesh_core)
+# CHOLMOD directly too, for --compare-solvers (found by native/CMakeLists.txt).
+target_include_directories(skinning_benchmark PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(skinning_benchmark PRIVATE spheremesh_core ${CHOLMOD_LIBRARY})

@@ -5,7 +5,12 @@
 // The meshes are real meshes of the cache made finer by midpoint subdivision (which keeps their
 // shape exactly, so the sphere-meshes stay those of the original).
 //
-//   skinning_benchmark [MESH_DIR] [--repeat N]     (MESH_DIR default ~/.cache/spheremesh/meshes)
+// With --compare-solvers it then times, on the same system and right-hand sides, the sparse
+// Cholesky candidates of docs/skinning.md: Eigen's SimplicialLDLT, CHOLMOD's supernodal LLT with
+// its own solve (on Debian's reference BLAS), and the library's solver.
+//
+//   skinning_benchmark [MESH_DIR] [--repeat N] [--compare-solvers]
+//                                                  (MESH_DIR default ~/.cache/spheremesh/meshes)
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -17,6 +22,9 @@
 #include <thread>
 #include <unordered_map>
 #include <vector>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
 
 #include "spheremesh/collapse_hierarchy.h"
 #include "spheremesh/decimation.h"
@@ -105,6 +113,39 @@ TriangleMesh midpoint_subdivision(const TriangleMesh& mesh) {
   return finer;
 }
 
+// The system and right-hand sides SkinningSolver builds (skinning_weights.h):
+// (L + lambda M) W = lambda M P, lambda = 1 / (spread * bbd)^2, P the regions' indicators.
+struct SkinningSystem {
+  Eigen::SparseMatrix<double> matrix;
+  Eigen::MatrixXd right_sides;  // #V x #P
+};
+
+SkinningSystem skinning_system(const TriangleMesh& mesh, const SphereMeshLevel& level) {
+  const double diffusion_length = kDefaultSpread * bounding_box_diagonal(mesh.vertices);
+  const Eigen::VectorXd screened_mass = lumped_mass(mesh) / (diffusion_length * diffusion_length);
+  SkinningSystem system;
+  system.matrix = cotangent_laplacian(mesh);
+  system.matrix.diagonal() += screened_mass;
+  const std::vector<int> closest = closest_control_primitives(mesh.vertices, level);
+  system.right_sides.setZero(mesh.vertices.rows(), control_primitive_count(level.sphere_mesh));
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) system.right_sides(i, closest[i]) = screened_mass[i];
+  return system;
+}
+
+// Factor once, solve every primitive's column: the two costs of each candidate solver.
+template <typename Solver>
+void compare_solver(const char* name, const SkinningSystem& system) {
+  char label[80];
+  Solver solver;
+  const Timing factor = median_timing(1, [&] { solver.compute(system.matrix); });
+  std::snprintf(label, sizeof label, "%s: factorisation", name);
+  print_figure(label, factor, 0);
+  Eigen::MatrixXd solution;
+  const Timing solve = median_timing(1, [&] { solution = solver.solve(system.right_sides); });
+  std::snprintf(label, sizeof label, "%s: %lld solves", name, static_cast<long long>(system.right_sides.cols()));
+  print_figure(label, solve, 0);
+}
+
 // The cached mesh, prepared and subdivided until it has at least `min_vertices` vertices.
 TriangleMesh subdivided_mesh(const std::string& path, Eigen::Index min_vertices) {
   TriangleMesh mesh = prepare_mesh(read_mesh(path)).mesh;
@@ -117,9 +158,11 @@ TriangleMesh subdivided_mesh(const std::string& path, Eigen::Index min_vertices)
 int main(int argc, char** argv) {
   std::string dir = std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/spheremesh/meshes";
   int repeat = 5;
+  bool compare_solvers = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (arg == "--compare-solvers") compare_solvers = true;
     else dir = arg;
   }
   // fandisk (6475 vertices) subdivides to 103k; refined_elephant (44460) to 178k.
@@ -169,6 +212,19 @@ int main(int argc, char** argv) {
                  const SphereMeshLevel other = extract_level(hierarchy, kSwitchSpheres);
                  solver.weights(other, mesh.vertices, kMaxInfluences);
                }), 300);
+
+  if (compare_solvers) {
+    std::printf("\nsolver comparison, same system, all %d primitives of the 50-sphere level (one run each)\n",
+                control_primitive_count(level.sphere_mesh));
+    const SkinningSystem system = skinning_system(mesh, level);
+    compare_solver<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>("Eigen SimplicialLDLT (AMD)", system);
+    compare_solver<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>>("CHOLMOD supernodal, own solve", system);
+    print_figure("library: factorisation (METIS or AMD)", median_timing(1, [&] { SkinningSolver s(mesh); }), 0);
+    print_figure("library: all weights (blocked solves, top 4)", median_timing(1, [&] {
+                   solver.weights(level, mesh.vertices, kMaxInfluences);
+                 }), 0);
+    std::printf("\n");
+  }
 
   // Refit of a ~200k-vertex hierarchy to its own (undeformed) mesh: the same work as after a
   // deformation, since the refit has no early exit. Its leaf ingredients are timed alone too.
