@@ -11,6 +11,11 @@ target_compile_options(spheremesh_core PRIVATE -Wall -Wextra -fopenmp-simd)
 find_package(OpenMP REQUIRED)
 target_link_libraries(spheremesh_core PRIVATE OpenMP::OpenMP_CXX)
 target_compile_definitions(spheremesh_core PRIVATE EIGEN_DONT_PARALLELIZE)
+# The supernodal solve is compiled a second time for AVX2 + FMA, picked at run time
+# (src/supernodal_solve_kernel.h); the rest of the library keeps the baseline target.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(src/supernodal_solve_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
 # CHOLMOD (SuiteSparse) for the skinning solver's sparse Cholesky; Debian ships no CMake config.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)

@@ -5,6 +5,7 @@
 #include <Eigen/CholmodSupport>
 
 #include "spheremesh/errors.h"
+#include "supernodal_solve_kernel.h"
 
 namespace spheremesh {
 
@@ -45,54 +46,32 @@ SupernodalCholesky::~SupernodalCholesky() {
 
 const int* SupernodalCholesky::permutation() const { return static_cast<const int*>(factor_->Perm); }
 
-void SupernodalCholesky::solve_permuted_in_place(RowMajorBlock& rhs, Scratch& scratch) const {
-  const Eigen::Index n = size_;
-  const Eigen::Index m = rhs.cols();
-  const auto* super = static_cast<const int*>(factor_->super);
-  const auto* pi = static_cast<const int*>(factor_->pi);
-  const auto* px = static_cast<const int*>(factor_->px);
-  const auto* rows = static_cast<const int*>(factor_->s);
-  const auto* values = static_cast<const double*>(factor_->x);
-  const int supernodes = static_cast<int>(factor_->nsuper);
-  RowMajorBlock& below = scratch.below;
-  below.resize(static_cast<Eigen::Index>(factor_->maxesize), m);
-  std::vector<unsigned char>& live = scratch.live_supernode;
-  live.assign(supernodes, 0);
-  for (Eigen::Index k = 0; k < n; ++k)
-    if (!rhs.row(k).isZero(0.0)) live[row_supernode_[k]] = 1;
+namespace {
 
-  using ConstBlock = Eigen::Map<const Eigen::MatrixXd>;
-  // Forward: L y = P b. A supernode all of whose rows are still zero has y = 0 there and
-  // updates nothing. L is lower triangular, so a supernode only updates later ones: every
-  // update, and the mark it leaves, arrives before the supernode is reached.
-  for (int s = 0; s < supernodes; ++s) {
-    if (!live[s]) continue;
-    const int first = super[s], columns = super[s + 1] - first;
-    const int height = pi[s + 1] - pi[s], outside = height - columns;
-    const ConstBlock block(values + px[s], height, columns);
-    auto own = rhs.middleRows(first, columns);
-    block.topRows(columns).triangularView<Eigen::Lower>().solveInPlace(own);
-    if (outside == 0) continue;
-    below.topRows(outside).noalias() = block.bottomRows(outside) * own;
-    const int* outside_rows = rows + pi[s] + columns;
-    for (int r = 0; r < outside; ++r) {
-      rhs.row(outside_rows[r]) -= below.row(r);
-      live[row_supernode_[outside_rows[r]]] = 1;
-    }
-  }
-  // Backward: L^T x = y, dense (the solution is non-zero everywhere).
-  for (int s = supernodes - 1; s >= 0; --s) {
-    const int first = super[s], columns = super[s + 1] - first;
-    const int height = pi[s + 1] - pi[s], outside = height - columns;
-    const ConstBlock block(values + px[s], height, columns);
-    auto own = rhs.middleRows(first, columns);
-    if (outside > 0) {
-      const int* outside_rows = rows + pi[s] + columns;
-      for (int r = 0; r < outside; ++r) below.row(r) = rhs.row(outside_rows[r]);
-      own.noalias() -= block.bottomRows(outside).transpose() * below.topRows(outside);
-    }
-    block.topRows(columns).triangularView<Eigen::Lower>().transpose().solveInPlace(own);
-  }
+// AVX2 + FMA when both the build and the processor have them, else the baseline kernel.
+SupernodalSolveKernel pick_solve_kernel() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (avx2_kernel::built && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    return &avx2_kernel::solve_permuted;
+#endif
+  return &baseline_kernel::solve_permuted;
+}
+
+}  // namespace
+
+void SupernodalCholesky::solve_permuted_in_place(RowMajorBlock& rhs, Scratch& scratch) const {
+  static const SupernodalSolveKernel kernel = pick_solve_kernel();
+  const SupernodalFactorView view{static_cast<const int*>(factor_->super),
+                                  static_cast<const int*>(factor_->pi),
+                                  static_cast<const int*>(factor_->px),
+                                  static_cast<const int*>(factor_->s),
+                                  static_cast<const double*>(factor_->x),
+                                  row_supernode_.data(),
+                                  static_cast<int>(factor_->nsuper),
+                                  static_cast<int>(factor_->maxesize)};
+  scratch.below.resize(factor_->maxesize * rhs.cols());
+  scratch.live_supernode.resize(factor_->nsuper);
+  kernel(view, rhs.data(), rhs.rows(), rhs.cols(), scratch.below.data(), scratch.live_supernode.data());
 }
 
 void SupernodalCholesky::solve_in_place(RowMajorBlock& rhs, RowMajorBlock& work) const {

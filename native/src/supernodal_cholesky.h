@@ -1,7 +1,8 @@
 #pragma once
 // Sparse Cholesky for many right-hand sides: CHOLMOD's supernodal factorisation under a
 // nested-dissection (METIS) ordering, with the triangular solves done here, supernode by
-// supernode, through Eigen's dense kernels on row-major blocks of right-hand sides. Debian's
+// supernode, through Eigen's dense kernels on row-major blocks of right-hand sides (AVX2 + FMA
+// when the processor has them, supernodal_solve_kernel.h). Debian's
 // CHOLMOD runs its own solve on the reference BLAS, several times slower than Eigen's GEMM on
 // this kind of block (docs/skinning.md has the measured comparison). Private to the library.
 #include <vector>
@@ -35,7 +36,7 @@ class SupernodalCholesky {
 
   /// Scratch of one solve; reuse it across solves to avoid allocations.
   struct Scratch {
-    RowMajorBlock below;                       // rows a supernode updates outside itself
+    std::vector<double> below;                  // rows a supernode updates outside itself
     std::vector<unsigned char> live_supernode;  // forward pass: does it hold a non-zero?
   };
 
