@@ -235,6 +235,13 @@ int main(int argc, char** argv) {
                 static_cast<long long>(refit_mesh.vertices.rows()));
   print_figure(label, median_timing(2 * repeat + 1, [&] {
                  refit_hierarchy(refit_hierarchy_copy, refit_mesh.vertices);
+               }), 0);
+  // A session keeps its refitter: after the first call its workspace is in place.
+  HierarchyRefitter refitter;
+  std::snprintf(label, sizeof label, "refit in a session (HierarchyRefitter), %lld vertices",
+                static_cast<long long>(refit_mesh.vertices.rows()));
+  print_figure(label, median_timing(2 * repeat + 1, [&] {
+                 refitter.refit(refit_hierarchy_copy, refit_mesh.vertices);
                }), 20);
   print_figure("  of which leaf quadrics (vertex_quadrics)", median_timing(2 * repeat + 1, [&] {
                  vertex_quadrics(refit_mesh, refit_hierarchy_copy.importance,

@@ -65,7 +65,7 @@ void bind_skinning(py::module_& m) {
         [](PythonHierarchy& h, const DoubleArray& vertices) {
           const Vertices prepared = prepared_positions(h, vertices_from_array(vertices, "vertices"));
           py::gil_scoped_release release;
-          refit_hierarchy(h.hierarchy, prepared);
+          h.refitter.refit(h.hierarchy, prepared);
         },
         py::arg("hierarchy"), py::arg("vertices"),
         "Refits every sphere of `hierarchy` to new positions of its input vertices.");

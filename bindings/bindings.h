@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "spheremesh/collapse_hierarchy.h"
+#include "spheremesh/hierarchy_refit.h"
 #include "spheremesh/sphere_mesh.h"
 #include "spheremesh/triangle_mesh.h"
 
@@ -17,6 +18,7 @@ struct PythonHierarchy {
   spheremesh::CollapseHierarchy hierarchy;
   std::vector<int> prepared_vertex;  // per caller vertex: prepared vertex or -1
   std::string report;                // what mesh preparation found
+  spheremesh::HierarchyRefitter refitter;  // its workspace, kept for the session's refits
 };
 
 using DoubleArray = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;

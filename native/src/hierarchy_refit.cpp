@@ -21,20 +21,29 @@ void check_refit_input(const CollapseHierarchy& hierarchy, const Vertices& verti
 }  // namespace
 
 void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices) {
+  HierarchyRefitter().refit(hierarchy, vertices);
+}
+
+void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vertices) {
   check_refit_input(hierarchy, vertices);
   const Normalization& normalization = hierarchy.normalization;
   const int leaf_count = hierarchy.leaf_count;
 
   // 1. The mesh in the units the hierarchy was built in (the stored similarity, not a new one,
   //    so that quadrics and radius bounds are comparable with the recorded ones).
-  TriangleMesh normalised{(vertices.rowwise() - normalization.centre.transpose()) /
-                              normalization.scale,
-                          hierarchy.mesh.triangles};
+  TriangleMesh& normalised = normalised_;
+  normalised.vertices.resize(vertices.rows(), 3);
+  normalised.vertices = (vertices.rowwise() - normalization.centre.transpose()) / normalization.scale;
+  if (normalised.triangles.rows() != hierarchy.mesh.triangles.rows() ||
+      normalised.triangles != hierarchy.mesh.triangles) {
+    normalised.triangles = hierarchy.mesh.triangles;
+  }
 
   // 2. Leaf ingredients from the new positions.
-  std::vector<SphereQuadric> quadrics =
-      vertex_quadrics(normalised, hierarchy.importance, hierarchy.options.point_pull);
-  std::vector<WidthIntervals> widths = vertex_widths(normalised);
+  std::vector<SphereQuadric>& quadrics = quadrics_;
+  std::vector<WidthIntervals>& widths = widths_;
+  vertex_quadrics(normalised, hierarchy.importance, hierarchy.options.point_pull, quadrics);
+  vertex_widths(normalised, widths, projections_);
 
   // 3. Internal nodes in collapse order. Every node is consumed once, by its parent, so the
   //    parent's quadric and intervals overwrite its first child's slot: the leaf buffers are
@@ -44,7 +53,8 @@ void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices) {
   spheres.resize(hierarchy.node_count(), 4);
   spheres.topLeftCorner(leaf_count, 3) = normalised.vertices;
   spheres.topRightCorner(leaf_count, 1).setZero();
-  std::vector<int> slot(hierarchy.node_count());
+  std::vector<int>& slot = slot_;
+  slot.resize(hierarchy.node_count());
   for (int i = 0; i < leaf_count; ++i) slot[i] = i;
   for (int k = 0; k < hierarchy.collapse_count(); ++k) {
     const int u = hierarchy.children[k][0];

@@ -59,8 +59,15 @@ Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency&
 
 std::vector<SphereQuadric> vertex_quadrics(const TriangleMesh& mesh,
                                            const Eigen::VectorXd& importance, double point_pull) {
+  std::vector<SphereQuadric> quadrics;
+  vertex_quadrics(mesh, importance, point_pull, quadrics);
+  return quadrics;
+}
+
+void vertex_quadrics(const TriangleMesh& mesh, const Eigen::VectorXd& importance,
+                     double point_pull, std::vector<SphereQuadric>& quadrics) {
   const Eigen::Index n = mesh.vertices.rows();
-  std::vector<SphereQuadric> quadrics(n);
+  quadrics.assign(n, SphereQuadric{});
   Eigen::VectorXd cell_weight = Eigen::VectorXd::Zero(n);
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
     const Eigen::Vector3d x0 = corner(mesh, t, 0), x1 = corner(mesh, t, 1), x2 = corner(mesh, t, 2);
@@ -89,18 +96,27 @@ std::vector<SphereQuadric> vertex_quadrics(const TriangleMesh& mesh,
                                                point_pull * cell_weight[i]);
     }
   }
-  return quadrics;
 }
 
 std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh) {
-  using Projection = std::array<float, kWidthDirectionCount>;
+  std::vector<WidthIntervals> widths;
+  WidthProjections projections;
+  vertex_widths(mesh, widths, projections);
+  return widths;
+}
+
+void vertex_widths(const TriangleMesh& mesh, std::vector<WidthIntervals>& widths,
+                   WidthProjections& projection) {
+  using Projection = WidthProjections::value_type;
   const auto& directions = width_directions();
   const Eigen::Index n = mesh.vertices.rows();
-  std::vector<Projection> projection(n);
-  std::vector<WidthIntervals> widths(n, WidthIntervals::empty());
+  projection.resize(n);
+  widths.resize(n);
+#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector3d x = mesh.vertices.row(i).transpose();
     for (int d = 0; d < kWidthDirectionCount; ++d) projection[i][d] = static_cast<float>(x.dot(directions[d]));
+    widths[i] = WidthIntervals::empty();
     widths[i].include(projection[i]);
   }
   // Projection is linear: the cell corners' projections are averages of the vertices' ones.
@@ -126,7 +142,6 @@ std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh) {
       }
     }
   }
-  return widths;
 }
 
 }  // namespace spheremesh

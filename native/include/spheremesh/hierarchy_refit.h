@@ -1,8 +1,12 @@
 #pragma once
 // Refit of a recorded hierarchy to a deformed mesh (paper §5, SPEC §8): same connectivity, new
 // positions; every node's sphere recomputed bottom-up without re-decimating.
+#include <vector>
+
 #include "spheremesh/collapse_hierarchy.h"
+#include "spheremesh/sphere_quadric.h"
 #include "spheremesh/triangle_mesh.h"
+#include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {
 
@@ -18,5 +22,22 @@ namespace spheremesh {
 /// Throws InputError, leaving the hierarchy untouched, when `vertices` has the wrong row
 /// count or a non-finite coordinate.
 void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices);
+
+/// refit_hierarchy for repeated use (an interactive session): keeps its workspace between
+/// calls, so that refits after the first allocate nothing. A hierarchy's buffers are several
+/// bytes per vertex times the 33 width directions; fresh pages for them cost more than the
+/// arithmetic on some machines.
+class HierarchyRefitter {
+ public:
+  /// As refit_hierarchy(hierarchy, vertices).
+  void refit(CollapseHierarchy& hierarchy, const Vertices& vertices);
+
+ private:
+  TriangleMesh normalised_;
+  std::vector<SphereQuadric> quadrics_;
+  std::vector<WidthIntervals> widths_;
+  WidthProjections projections_;
+  std::vector<int> slot_;
+};
 
 }  // namespace spheremesh

@@ -27,9 +27,19 @@ Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency&
 /// `importance` has #V entries. Returns #V quadrics.
 std::vector<SphereQuadric> vertex_quadrics(const TriangleMesh& mesh,
                                            const Eigen::VectorXd& importance, double point_pull);
+/// The same into `quadrics` (resized to #V), reusing its storage: repeated calls on meshes of
+/// one size allocate nothing (fresh pages are costly; see HierarchyRefitter).
+void vertex_quadrics(const TriangleMesh& mesh, const Eigen::VectorXd& importance,
+                     double point_pull, std::vector<SphereQuadric>& quadrics);
 
 /// Width intervals of each vertex's barycentric cell (vertex, edge midpoints, triangle
 /// centroids). Returns #V interval sets.
 std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh);
+
+/// Per-vertex projections on the width directions: scratch space for vertex_widths.
+using WidthProjections = std::vector<std::array<float, kWidthDirectionCount>>;
+/// The same into `widths` (resized to #V), reusing its storage and `projections`'.
+void vertex_widths(const TriangleMesh& mesh, std::vector<WidthIntervals>& widths,
+                   WidthProjections& projections);
 
 }  // namespace spheremesh
