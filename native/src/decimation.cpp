@@ -99,16 +99,20 @@ class Decimator {
         if (merged_into_[u] < 0) scan_pairs(u, true);
       return;
     }
-    for (int u = 0; u < node_count_; ++u)
-      if (merged_into_[u] < 0) forget_pairs(u);
+    std::vector<std::pair<int, int>> pairs;
     for (int u = 0; u < node_count_; ++u) {
       if (merged_into_[u] >= 0) continue;
-      for (const int v : neighbours_[u]) {
-        if (v < u) continue;
-        const double cost = fit_pair(u, v).cost;
-        remember_pair(u, cost, v);
-        remember_pair(v, cost, u);
-      }
+      forget_pairs(u);
+      for (const int v : neighbours_[u])
+        if (v > u) pairs.emplace_back(u, v);
+    }
+    // Scoring is independent per pair (both cores); remembering is in order (deterministic).
+    std::vector<double> cost(pairs.size());
+#pragma omp parallel for schedule(static)
+    for (size_t p = 0; p < pairs.size(); ++p) cost[p] = fit_pair(pairs[p].first, pairs[p].second).cost;
+    for (size_t p = 0; p < pairs.size(); ++p) {
+      remember_pair(pairs[p].first, cost[p], pairs[p].second);
+      remember_pair(pairs[p].second, cost[p], pairs[p].first);
     }
     for (int u = 0; u < node_count_; ++u)
       if (merged_into_[u] < 0) push_remembered_best(u);
