@@ -113,10 +113,20 @@ def blend_skin(rest_vertices: np.ndarray, primitives: np.ndarray, weights: np.nd
     """Linear blend skinning: (n, 3) deformed vertices from rest (n, 3), the (n, K) output of
     SkinningSolver.weights and the (P, 3, 4) primitive transforms."""
 
-# --- Boundary mesh (native/include/spheremesh/boundary_mesh.h) ---
+# --- Geometry: boundary mesh and error measures (boundary_mesh.h, approximation_error.h) ---
 
 def boundary_mesh(spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
                   resolution: int = 64) -> tuple[np.ndarray, np.ndarray]:
     """The closed surface of the union of spheres, round cones and slabs: (vertices (n, 3)
     float64, triangles (m, 3) int32), outward. `resolution`: grid cells along the longest side
     of the bounding box, in [2, 2048]; ValueError outside or on a bad sphere-mesh."""
+
+def approximation_error(input_vertices: np.ndarray, input_triangles: np.ndarray,
+                        spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
+                        samples: int = 200000, resolution: int = 256) -> dict[str, float]:
+    """The paper's measures between an input mesh (vertices (n, 3), triangles (m, 3)) and a
+    sphere-mesh, as `spheremesh evaluate --json`: {"hausdorff", "m12" (input -> sphere-mesh),
+    "m21" (sphere-mesh -> input)}, in percent of the input's bounding-box diagonal. `samples`
+    area samples per surface; the sphere-mesh is sampled through its boundary mesh at
+    `resolution`. The input is prepared first (welded, cleaned). ValueError on a wrong shape,
+    an input without area, samples < 1 or a resolution outside [2, 2048]."""

@@ -36,4 +36,4 @@ spheremesh::SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const
 
 void bind_approximation(pybind11::module_& module);
 void bind_skinning(pybind11::module_& module);
-void bind_boundary_mesh(pybind11::module_& module);
+void bind_geometry(pybind11::module_& module);

@@ -5,5 +5,5 @@ PYBIND11_MODULE(_spheremesh, module) {
   module.doc() = "Sphere-meshes (Thiery, Guy, Boubekeur 2013): native engine";
   bind_approximation(module);
   bind_skinning(module);
-  bind_boundary_mesh(module);
+  bind_geometry(module);
 }

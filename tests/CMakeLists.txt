@@ -34,6 +34,18 @@ if(SPHEREMESH_BUILD_PYTHON AND BLENDER_EXECUTABLE)
   endforeach()
 endif()
 
+# The Python module's own tests: every tests/python/test_*.py runs in the interpreter the module
+# is built for, importing it from the staged add-on.
+if(SPHEREMESH_BUILD_PYTHON)
+  find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)  # the one bindings/ found
+  file(GLOB SPHEREMESH_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_script ${SPHEREMESH_PYTHON_TESTS})
+    get_filename_component(test_name ${test_script} NAME_WE)
+    add_test(NAME python_${test_name}
+      COMMAND ${Python_EXECUTABLE} ${test_script} $<TARGET_FILE_DIR:_spheremesh>)
+  endforeach()
+endif()
+
 # The command line's contract, run against the built binary.
 add_test(NAME cli_contract
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:spheremesh> ${PROJECT_SOURCE_DIR})
