@@ -6,8 +6,8 @@ target_link_libraries(spheremesh_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore 
 target_compile_definitions(spheremesh_core PRIVATE _USE_MATH_DEFINES)
 # -fopenmp-simd: the width intervals' min/max loops vectorise without -ffast-math.
 target_compile_options(spheremesh_core PRIVATE -Wall -Wextra -fopenmp-simd)
-# OpenMP for the skinning solver's column blocks and per-vertex loops (CHOLMOD already loads
-# libgomp). Eigen's own GEMM threading stays off: parallelism is explicit, where it pays.
+# OpenMP for the skinning solver's column blocks and per-vertex loops, and the measurement's
+# per-point distances and boundary blocks (CHOLMOD already loads libgomp). Eigen's own GEMM threading stays off: parallelism is explicit, where it pays.
 find_package(OpenMP REQUIRED)
 target_link_libraries(spheremesh_core PRIVATE OpenMP::OpenMP_CXX)
 target_compile_definitions(spheremesh_core PRIVATE EIGEN_DONT_PARALLELIZE)

@@ -26,7 +26,7 @@ const char kUsage[] =
     "  on a grid of R cells along its longest side with every sample moved onto the exact\n"
     "  surface; input points outside the union get their exact distance to it.\n"
     "  --samples N     area samples per surface, default 200000\n"
-    "  --resolution R  boundary grid cells along the sphere-mesh's longest side, default 256\n"
+    "  --resolution R  boundary grid cells along the sphere-mesh's longest side, default 128\n"
     "  --json          print {\"hausdorff\": H, \"m12\": M12, \"m21\": M21} on stdout";
 
 bool is_sphere_mesh_file(const std::string& path) {

@@ -19,20 +19,24 @@ struct OneSided {
   double max = 0.0;
 };
 
-// Mean of distance(p) over the area samples of `surface`, max over those and its vertices.
+// distance(p) at every row of `points`, in parallel (the queries are independent).
 template <class DistanceToOther>
-OneSided measure_one_side(const TriangleMesh& surface, int sample_count, DistanceToOther&& distance) {
-  const Vertices samples = sample_surface(surface, sample_count);
+Eigen::VectorXd distances_at(const Vertices& points, const DistanceToOther& distance) {
+  Eigen::VectorXd result(points.rows());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Eigen::Index p = 0; p < points.rows(); ++p) result[p] = distance(Eigen::Vector3d(points.row(p).transpose()));
+  return result;
+}
+
+// Mean of distance(p) over the area samples of `surface`, max over those and its vertices.
+// Sums run in a fixed order, so the figures do not depend on the number of threads.
+template <class DistanceToOther>
+OneSided measure_one_side(const TriangleMesh& surface, int sample_count, const DistanceToOther& distance) {
+  const Eigen::VectorXd at_samples = distances_at(sample_surface(surface, sample_count), distance);
   OneSided result;
-  for (Eigen::Index s = 0; s < samples.rows(); ++s) {
-    const double d = distance(Eigen::Vector3d(samples.row(s).transpose()));
-    result.mean += d;
-    result.max = std::max(result.max, d);
-  }
-  result.mean /= std::max<Eigen::Index>(1, samples.rows());
-  for (Eigen::Index v = 0; v < surface.vertices.rows(); ++v) {
-    result.max = std::max(result.max, distance(Eigen::Vector3d(surface.vertices.row(v).transpose())));
-  }
+  result.mean = at_samples.sum() / std::max<Eigen::Index>(1, at_samples.size());
+  result.max = at_samples.size() > 0 ? at_samples.maxCoeff() : 0.0;
+  if (surface.vertices.rows() > 0) result.max = std::max(result.max, distances_at(surface.vertices, distance).maxCoeff());
   return result;
 }
 

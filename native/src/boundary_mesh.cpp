@@ -1,6 +1,7 @@
 // Marching tetrahedra on the Freudenthal (Kuhn) subdivision of a grid: every cube is cut into
 // six tetrahedra around its main diagonal, the same way in every cube, so neighbouring cubes
 // share their tetrahedra's faces and the surface closes up with no case table beyond 3 cases.
+// Blocks of 16³ cells are meshed in parallel and merged by grid edge, in block order.
 #include "spheremesh/boundary_mesh.h"
 
 #include <array>
@@ -34,6 +35,14 @@ struct Grid {
   }
 };
 
+// One block's part of the surface; vertices on the block's faces appear in both blocks and
+// are merged by their grid edge.
+struct BlockSurface {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<long long> vertex_edge;         // per vertex: its grid edge's key
+  std::vector<std::array<int, 3>> triangles;  // into `vertices`
+};
+
 class TetrahedraMesher {
  public:
   TetrahedraMesher(const SphereMeshDistance& distance, const Grid& grid) : distance_(distance), grid_(grid) {}
@@ -55,14 +64,10 @@ class TetrahedraMesher {
         }
   }
 
-  TriangleMesh take_mesh() {
-    TriangleMesh mesh;
-    mesh.vertices.resize(static_cast<Eigen::Index>(vertices_.size()), 3);
-    for (size_t v = 0; v < vertices_.size(); ++v) mesh.vertices.row(v) = vertices_[v].transpose();
-    mesh.triangles.resize(static_cast<Eigen::Index>(triangles_.size()), 3);
-    for (size_t t = 0; t < triangles_.size(); ++t)
-      for (int k = 0; k < 3; ++k) mesh.triangles(t, k) = triangles_[t][k];
-    return mesh;
+  // Where the next cells' triangles go (one block's surface at a time).
+  void start_block(BlockSurface& surface) {
+    surface_ = &surface;
+    vertex_of_edge_.clear();
   }
 
  private:
@@ -89,7 +94,7 @@ class TetrahedraMesher {
         if (normal.dot(outward) < 0.0) std::swap(cut_edges[1], cut_edges[2]);
         std::array<int, 3> corners;
         for (int n = 0; n < 3; ++n) corners[n] = edge_vertex(cube, cut_edges[n][0], cut_edges[n][1], corner_value);
-        triangles_.push_back(corners);
+        surface_->triangles.push_back(corners);
       };
       if (inside_count == 1 || outside_count == 1) {
         // One corner cut off: the triangle on its three edges.
@@ -117,9 +122,11 @@ class TetrahedraMesher {
     auto corner_point = [&](int c) {
       return grid_.point(cube[0] + (c & 1), cube[1] + ((c >> 1) & 1), cube[2] + ((c >> 2) & 1));
     };
-    const int index = static_cast<int>(vertices_.size());
-    vertices_.push_back(surface_crossing(corner_point(corner_a), corner_value[corner_a],
-                                         corner_point(corner_b), corner_value[corner_b]));
+    const int index = static_cast<int>(surface_->vertices.size());
+    // From the lower end always, so that blocks sharing the edge find the same point.
+    surface_->vertices.push_back(surface_crossing(corner_point(low), corner_value[low], corner_point(high),
+                                                  corner_value[high]));
+    surface_->vertex_edge.push_back(key);
     vertex_of_edge_.emplace(key, index);
     return index;
   }
@@ -149,9 +156,8 @@ class TetrahedraMesher {
 
   const SphereMeshDistance& distance_;
   const Grid& grid_;
-  std::vector<Eigen::Vector3d> vertices_;
-  std::vector<std::array<int, 3>> triangles_;
-  std::unordered_map<long long, int> vertex_of_edge_;
+  BlockSurface* surface_ = nullptr;
+  std::unordered_map<long long, int> vertex_of_edge_;  // of the current block
 };
 
 // Signed distances at the grid points of one block, evaluated on first use.
@@ -209,6 +215,39 @@ void mesh_narrow_band(const SphereMeshDistance& distance, const Grid& grid, cons
   }
 }
 
+// The blocks' surfaces as one mesh, in block order (so the result does not depend on the
+// number of threads), each grid edge's vertex once.
+TriangleMesh merge_block_surfaces(const std::vector<BlockSurface>& surfaces) {
+  size_t vertex_count = 0, triangle_count = 0;
+  for (const BlockSurface& surface : surfaces) {
+    vertex_count += surface.vertices.size();
+    triangle_count += surface.triangles.size();
+  }
+  std::unordered_map<long long, int> vertex_of_edge;
+  vertex_of_edge.reserve(vertex_count);
+  std::vector<Eigen::Vector3d> vertices;
+  vertices.reserve(vertex_count);
+  TriangleMesh mesh;
+  mesh.triangles.resize(static_cast<Eigen::Index>(triangle_count), 3);
+  Eigen::Index next_triangle = 0;
+  std::vector<int> merged;
+  for (const BlockSurface& surface : surfaces) {
+    merged.resize(surface.vertices.size());
+    for (size_t v = 0; v < surface.vertices.size(); ++v) {
+      const auto [entry, added] = vertex_of_edge.emplace(surface.vertex_edge[v], static_cast<int>(vertices.size()));
+      if (added) vertices.push_back(surface.vertices[v]);
+      merged[v] = entry->second;
+    }
+    for (const std::array<int, 3>& triangle : surface.triangles) {
+      for (int k = 0; k < 3; ++k) mesh.triangles(next_triangle, k) = merged[triangle[k]];
+      ++next_triangle;
+    }
+  }
+  mesh.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (size_t v = 0; v < vertices.size(); ++v) mesh.vertices.row(v) = vertices[v].transpose();
+  return mesh;
+}
+
 }  // namespace
 
 BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution) {
@@ -228,17 +267,27 @@ BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution) {
   }
   result.cell_size = grid.cell;
 
-  TetrahedraMesher mesher(distance, grid);
-  BlockValues values(distance, grid);
-  std::array<int, 3> start, size;
-  for (start[0] = 0; start[0] < grid.cells[0]; start[0] += kBlockCells)
-    for (start[1] = 0; start[1] < grid.cells[1]; start[1] += kBlockCells)
-      for (start[2] = 0; start[2] < grid.cells[2]; start[2] += kBlockCells) {
-        for (int axis = 0; axis < 3; ++axis) size[axis] = std::min(kBlockCells, grid.cells[axis] - start[axis]);
-        values.reset(start, size);
-        mesh_narrow_band(distance, grid, start, size, values, mesher);
-      }
-  result.mesh = mesher.take_mesh();
+  std::vector<std::array<int, 3>> block_starts;
+  for (int i = 0; i < grid.cells[0]; i += kBlockCells)
+    for (int j = 0; j < grid.cells[1]; j += kBlockCells)
+      for (int k = 0; k < grid.cells[2]; k += kBlockCells) block_starts.push_back({i, j, k});
+  // Blocks are independent: each thread meshes whole blocks into their own surfaces.
+  std::vector<BlockSurface> surfaces(block_starts.size());
+#pragma omp parallel
+  {
+    TetrahedraMesher mesher(distance, grid);
+    BlockValues values(distance, grid);
+#pragma omp for schedule(dynamic)
+    for (int block = 0; block < static_cast<int>(block_starts.size()); ++block) {
+      const std::array<int, 3>& start = block_starts[block];
+      std::array<int, 3> size;
+      for (int axis = 0; axis < 3; ++axis) size[axis] = std::min(kBlockCells, grid.cells[axis] - start[axis]);
+      values.reset(start, size);
+      mesher.start_block(surfaces[block]);
+      mesh_narrow_band(distance, grid, start, size, values, mesher);
+    }
+  }
+  result.mesh = merge_block_surfaces(surfaces);
   return result;
 }
 

@@ -29,70 +29,110 @@ PrimitiveDistance distance_to_sphere(const Eigen::Vector3d& point, const Eigen::
   return from_core(point, sphere.head<3>(), sphere[3], Eigen::Vector3d::UnitX());
 }
 
-PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
-                                         const Eigen::Vector4d& sphere1) {
-  const Eigen::Vector3d c0 = sphere0.head<3>(), axis = sphere1.head<3>() - c0;
-  const double r0 = sphere0[3], r1 = sphere1[3];
-  const double length = axis.norm();
+RoundCone round_cone(const Eigen::Vector4d& sphere0, const Eigen::Vector4d& sphere1) {
+  RoundCone cone;
+  cone.base = sphere0.head<3>();
+  cone.axis = sphere1.head<3>() - cone.base;
+  cone.base_radius = sphere0[3];
+  cone.radius_change = sphere1[3] - sphere0[3];
+  cone.length = cone.axis.norm();
   // sin of the cone's half-angle; |sin| >= 1 means one sphere holds the other.
-  const double sine = length > 0.0 ? (r0 - r1) / length : 2.0;
+  const double sine = cone.length > 0.0 ? -cone.radius_change / cone.length : 2.0;
   const double cosine_squared = 1.0 - sine * sine;
   if (!(cosine_squared > 1e-18)) {
-    return distance_to_sphere(point, r0 >= r1 ? sphere0 : sphere1);
+    cone.is_sphere = true;
+    cone.hull_sphere = sphere0[3] >= sphere1[3] ? sphere0 : sphere1;
+    return cone;
   }
+  cone.unit_axis = cone.axis / cone.length;
+  cone.fallback_direction = cone.unit_axis.unitOrthogonal();
+  cone.tangent = sine / std::sqrt(cosine_squared);
+  return cone;
+}
+
+PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const RoundCone& cone) {
+  if (cone.is_sphere) return distance_to_sphere(point, cone.hull_sphere);
   // In the plane of the axis and the point: along-axis coordinate a, radial distance b. The
   // nearest interpolated sphere satisfies (a - λL) / |p - c(λ)| = sin, i.e. a - λL = b tan.
-  const Eigen::Vector3d unit_axis = axis / length;
-  const Eigen::Vector3d relative = point - c0;
-  const double along = relative.dot(unit_axis);
-  const double radial = (relative - along * unit_axis).norm();
-  const double tangent = sine / std::sqrt(cosine_squared);
-  const double lambda = std::clamp((along - radial * tangent) / length, 0.0, 1.0);
-  return from_core(point, c0 + lambda * axis, r0 + lambda * (r1 - r0), unit_axis.unitOrthogonal());
+  const Eigen::Vector3d relative = point - cone.base;
+  const double along = relative.dot(cone.unit_axis);
+  const double radial = (relative - along * cone.unit_axis).norm();
+  const double lambda = std::clamp((along - radial * cone.tangent) / cone.length, 0.0, 1.0);
+  return from_core(point, cone.base + lambda * cone.axis, cone.base_radius + lambda * cone.radius_change,
+                   cone.fallback_direction);
+}
+
+PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
+                                         const Eigen::Vector4d& sphere1) {
+  return distance_to_round_cone(point, round_cone(sphere0, sphere1));
+}
+
+Slab slab(const Eigen::Vector4d& sphere0, const Eigen::Vector4d& sphere1, const Eigen::Vector4d& sphere2) {
+  Slab result;
+  result.edge_cone[0] = round_cone(sphere1, sphere2);
+  result.edge_cone[1] = round_cone(sphere0, sphere2);
+  result.edge_cone[2] = round_cone(sphere0, sphere1);
+  result.base = sphere0.head<3>();
+  result.edge1 = sphere1.head<3>() - result.base;
+  result.edge2 = sphere2.head<3>() - result.base;
+  result.base_radius = sphere0[3];
+  result.radius_change1 = sphere1[3] - sphere0[3];
+  result.radius_change2 = sphere2[3] - sphere0[3];
+  const Eigen::Vector3d& e1 = result.edge1;
+  const Eigen::Vector3d& e2 = result.edge2;
+  const Eigen::Vector3d normal_raw = e1.cross(e2);
+  const double twice_area = normal_raw.norm();
+  // Relative collinearity test: |e1 x e2| against |e1||e2| (scale-free).
+  if (!(twice_area > 1e-12 * e1.norm() * e2.norm())) return result;
+  result.normal = normal_raw / twice_area;
+  result.g11 = e1.squaredNorm(), result.g12 = e1.dot(e2), result.g22 = e2.squaredNorm();
+  const double det = result.g11 * result.g22 - result.g12 * result.g12;
+  result.inverse_det = 1.0 / det;
+  // The in-plane part of the face normal n: n.e1 = -dr1, n.e2 = -dr2 (tangent to all three).
+  const double dr1 = result.radius_change1, dr2 = result.radius_change2;
+  const double alpha = (result.g22 * -dr1 - result.g12 * -dr2) / det;
+  const double beta = (result.g11 * -dr2 - result.g12 * -dr1) / det;
+  result.in_plane_normal = alpha * e1 + beta * e2;
+  const double in_plane_squared = result.in_plane_normal.squaredNorm();
+  if (in_plane_squared < 1.0 - 1e-12) {
+    result.has_faces = true;
+    result.out_of_plane = std::sqrt(1.0 - in_plane_squared);
+  }
+  return result;
+}
+
+PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Slab& slab) {
+  if (slab.has_faces) {
+    const double height = slab.normal.dot(point - slab.base);
+    const double out_of_plane = std::copysign(slab.out_of_plane, height);
+    const Eigen::Vector3d face_normal = slab.in_plane_normal + out_of_plane * slab.normal;
+    // Walk from the point against the face normal down to the centres' plane.
+    const Eigen::Vector3d core = point - (height / out_of_plane) * face_normal;
+    const Eigen::Vector3d w = core - slab.base;
+    const double w1 = w.dot(slab.edge1), w2 = w.dot(slab.edge2);
+    const double b1 = (slab.g22 * w1 - slab.g12 * w2) * slab.inverse_det;
+    const double b2 = (slab.g11 * w2 - slab.g12 * w1) * slab.inverse_det;
+    const double b0 = 1.0 - b1 - b2;
+    if (b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0) {
+      return from_core(point, core, slab.base_radius + b1 * slab.radius_change1 + b2 * slab.radius_change2,
+                       face_normal);
+    }
+    // `core` minimises the (convex) function over the whole plane, so the minimum over the
+    // triangle lies on an edge whose side `core` is beyond: one with a negative coordinate.
+    PrimitiveDistance best{std::numeric_limits<double>::infinity(), point, point, 0.0};
+    if (b0 < 0.0) best = nearer(best, distance_to_round_cone(point, slab.edge_cone[0]));
+    if (b1 < 0.0) best = nearer(best, distance_to_round_cone(point, slab.edge_cone[1]));
+    if (b2 < 0.0) best = nearer(best, distance_to_round_cone(point, slab.edge_cone[2]));
+    return best;
+  }
+  // No face plane: the minimum over the triangle lies on its boundary (the function is convex).
+  return nearer(nearer(distance_to_round_cone(point, slab.edge_cone[2]), distance_to_round_cone(point, slab.edge_cone[0])),
+                distance_to_round_cone(point, slab.edge_cone[1]));
 }
 
 PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
                                    const Eigen::Vector4d& sphere1, const Eigen::Vector4d& sphere2) {
-  const Eigen::Vector3d c0 = sphere0.head<3>();
-  const Eigen::Vector3d e1 = sphere1.head<3>() - c0, e2 = sphere2.head<3>() - c0;
-  const double r0 = sphere0[3], dr1 = sphere1[3] - r0, dr2 = sphere2[3] - r0;
-  const Eigen::Vector3d normal_raw = e1.cross(e2);
-  const double twice_area = normal_raw.norm();
-  // Relative collinearity test: |e1 x e2| against |e1||e2| (scale-free).
-  if (twice_area > 1e-12 * e1.norm() * e2.norm()) {
-    const Eigen::Vector3d normal = normal_raw / twice_area;
-    const double g11 = e1.squaredNorm(), g12 = e1.dot(e2), g22 = e2.squaredNorm();
-    const double det = g11 * g22 - g12 * g12;
-    // The in-plane part of the face normal n: n.e1 = -dr1, n.e2 = -dr2 (tangent to all three).
-    const double alpha = (g22 * -dr1 - g12 * -dr2) / det, beta = (g11 * -dr2 - g12 * -dr1) / det;
-    const Eigen::Vector3d in_plane = alpha * e1 + beta * e2;
-    const double in_plane_squared = in_plane.squaredNorm();
-    if (in_plane_squared < 1.0 - 1e-12) {
-      const double height = normal.dot(point - c0);
-      const double out_of_plane = std::copysign(std::sqrt(1.0 - in_plane_squared), height);
-      const Eigen::Vector3d face_normal = in_plane + out_of_plane * normal;
-      // Walk from the point against the face normal down to the centres' plane.
-      const Eigen::Vector3d core = point - (height / out_of_plane) * face_normal;
-      const Eigen::Vector3d w = core - c0;
-      const double b1 = (g22 * w.dot(e1) - g12 * w.dot(e2)) / det;
-      const double b2 = (g11 * w.dot(e2) - g12 * w.dot(e1)) / det;
-      const double b0 = 1.0 - b1 - b2;
-      if (b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0) {
-        return from_core(point, core, r0 + b1 * dr1 + b2 * dr2, face_normal);
-      }
-      // `core` minimises the (convex) function over the whole plane, so the minimum over the
-      // triangle lies on an edge whose side `core` is beyond: one with a negative coordinate.
-      PrimitiveDistance best{std::numeric_limits<double>::infinity(), point, point, 0.0};
-      if (b0 < 0.0) best = nearer(best, distance_to_round_cone(point, sphere1, sphere2));
-      if (b1 < 0.0) best = nearer(best, distance_to_round_cone(point, sphere0, sphere2));
-      if (b2 < 0.0) best = nearer(best, distance_to_round_cone(point, sphere0, sphere1));
-      return best;
-    }
-  }
-  // No face plane: the minimum over the triangle lies on its boundary (the function is convex).
-  return nearer(nearer(distance_to_round_cone(point, sphere0, sphere1),
-                       distance_to_round_cone(point, sphere1, sphere2)),
-                distance_to_round_cone(point, sphere0, sphere2));
+  return distance_to_slab(point, slab(sphere0, sphere1, sphere2));
 }
 
 PrimitiveDistance distance_to_primitive(const SphereMesh& sphere_mesh, SphereMeshPrimitive primitive,
@@ -126,9 +166,19 @@ SphereMeshDistance::SphereMeshDistance(const SphereMesh& sphere_mesh) : sphere_m
     for (int k = 0; k < 3; ++k) in_simplex[sphere_mesh_.triangles(t, k)] = 1;
   for (int s = 0; s < spheres.rows(); ++s)
     if (!in_simplex[s]) primitives_.push_back({PrimitiveKind::sphere, s});
-  for (int e = 0; e < sphere_mesh_.edges.rows(); ++e) primitives_.push_back({PrimitiveKind::edge, e});
-  for (int t = 0; t < sphere_mesh_.triangles.rows(); ++t)
+  cone_start_ = static_cast<int>(primitives_.size());
+  for (int e = 0; e < sphere_mesh_.edges.rows(); ++e) {
+    primitives_.push_back({PrimitiveKind::edge, e});
+    const auto edge = sphere_mesh_.edges.row(e);
+    cones_.push_back(round_cone(spheres.row(edge[0]).transpose(), spheres.row(edge[1]).transpose()));
+  }
+  slab_start_ = static_cast<int>(primitives_.size());
+  for (int t = 0; t < sphere_mesh_.triangles.rows(); ++t) {
     primitives_.push_back({PrimitiveKind::triangle, t});
+    const auto triangle = sphere_mesh_.triangles.row(t);
+    slabs_.push_back(slab(spheres.row(triangle[0]).transpose(), spheres.row(triangle[1]).transpose(),
+                          spheres.row(triangle[2]).transpose()));
+  }
 
   // A primitive's box: the union of its spheres' boxes (the hull lies inside it).
   const int count = static_cast<int>(primitives_.size());
@@ -161,16 +211,22 @@ SphereMeshDistance::SphereMeshDistance(const SphereMesh& sphere_mesh) : sphere_m
   tree_ = build_aabb_tree(box_min, box_max);
 }
 
+PrimitiveDistance SphereMeshDistance::primitive_distance(int p, const Eigen::Vector3d& point) const {
+  if (p >= slab_start_) return distance_to_slab(point, slabs_[p - slab_start_]);
+  if (p >= cone_start_) return distance_to_round_cone(point, cones_[p - cone_start_]);
+  return distance_to_sphere(point, sphere_mesh_.spheres.row(primitives_[p].index).transpose());
+}
+
 SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point) const {
   double best = 0.0;
   const int nearest = closest_primitive(
       tree_, point,
-      [&](int p) { return distance_to_primitive(sphere_mesh_, primitives_[p], point).signed_distance; },
+      [&](int p) { return primitive_distance(p, point).signed_distance; },
       best);
   if (nearest < 0) {
     return {std::numeric_limits<double>::infinity(), point, {PrimitiveKind::sphere, -1}};
   }
-  const PrimitiveDistance found = distance_to_primitive(sphere_mesh_, primitives_[nearest], point);
+  const PrimitiveDistance found = primitive_distance(nearest, point);
   return {found.signed_distance, found.closest_point, primitives_[nearest]};
 }
 
@@ -178,7 +234,7 @@ double SphereMeshDistance::signed_distance(const Eigen::Vector3d& point, double 
   double best = 0.0;
   closest_primitive(
       tree_, point,
-      [&](int p) { return distance_to_primitive(sphere_mesh_, primitives_[p], point).signed_distance; },
+      [&](int p) { return primitive_distance(p, point).signed_distance; },
       best, upper_bound);
   return best;
 }

@@ -44,7 +44,9 @@ TEST_P(MeasurementOnRealMeshes, SphereMeshPathAgreesWithBruteForceAndDenseBounda
   const Approximation approximation = approximate(read_mesh(path), GetParam().spheres, DecimationOptions{});
   const TriangleMesh& input = approximation.prepared.mesh;
   const SphereMesh& sphere_mesh = approximation.level.sphere_mesh;
-  const ApproximationError measured = measure_error(input, sphere_mesh, ErrorSampling{150000, 192});
+  ErrorSampling sampling;  // the default boundary resolution: the one evaluate uses
+  sampling.samples = 150000;
+  const ApproximationError measured = measure_error(input, sphere_mesh, sampling);
 
   const TriangleMesh dense_boundary = boundary_mesh(sphere_mesh, 384).mesh;
   const ApproximationError dense = measure_error(input, dense_boundary, ErrorSampling{150000, 0});

@@ -9,7 +9,7 @@ namespace spheremesh {
 /// How densely the surfaces are sampled.
 struct ErrorSampling {
   int samples = 200000;            // area-uniform samples on each surface (plus its vertices)
-  int boundary_resolution = 256;   // grid cells along the longest side for a sphere-mesh's boundary
+  int boundary_resolution = 128;   // grid cells along the longest side for a sphere-mesh's boundary
 };
 
 /// Distances in the input's units. Means are over the area samples (area-weighted means over

@@ -36,12 +36,36 @@ PrimitiveDistance distance_to_sphere(const Eigen::Vector3d& point, const Eigen::
 PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
                                          const Eigen::Vector4d& sphere1);
 
+/// What distance_to_round_cone derives from the two spheres alone (the axis, its length, the
+/// half-angle's tangent: square roots and divisions), computed once for many queries.
+struct RoundCone {
+  Eigen::Vector4d hull_sphere;         // when one sphere holds the other: the larger one
+  bool is_sphere = false;              // ... and then only hull_sphere is used
+  Eigen::Vector3d base, axis, unit_axis, fallback_direction;
+  double length = 0.0, base_radius = 0.0, radius_change = 0.0, tangent = 0.0;
+};
+RoundCone round_cone(const Eigen::Vector4d& sphere0, const Eigen::Vector4d& sphere1);
+PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const RoundCone& cone);
+
 /// Hull of three spheres. Where the point's nearest interpolated sphere lies inside the
 /// triangle of centres, the distance is to the face plane tangent to all three spheres on the
 /// point's side; otherwise (and for collinear or coincident centres, or spheres with no common
 /// tangent plane) it is the nearest of the three edge round cones.
 PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
                                    const Eigen::Vector4d& sphere1, const Eigen::Vector4d& sphere2);
+
+/// What distance_to_slab derives from the three spheres alone (face normals, the centres'
+/// Gram matrix, its edges' cones), computed once for many queries.
+struct Slab {
+  bool has_faces = false;  // false: collinear centres or no common tangent plane (edges only)
+  Eigen::Vector3d base, edge1, edge2, normal, in_plane_normal;
+  double out_of_plane = 0.0;  // |component of the face normals along `normal`|
+  double g11 = 0.0, g12 = 0.0, g22 = 0.0, inverse_det = 0.0;  // Gram matrix of edge1, edge2
+  double base_radius = 0.0, radius_change1 = 0.0, radius_change2 = 0.0;
+  RoundCone edge_cone[3];  // edge_cone[k]: the edge opposite corner k
+};
+Slab slab(const Eigen::Vector4d& sphere0, const Eigen::Vector4d& sphere1, const Eigen::Vector4d& sphere2);
+PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Slab& slab);
 
 /// One primitive of a sphere-mesh: sphere `index` (only spheres in no edge or triangle are
 /// primitives of the union), wire edge `index`, or triangle `index`.
@@ -84,8 +108,15 @@ class SphereMeshDistance {
   Eigen::Vector3d bounds_max() const { return bounds_max_; }
 
  private:
+  // Primitive p in the tree's numbering: a lone sphere, cones_[p - cone_start_] or
+  // slabs_[p - slab_start_], with their constants precomputed.
+  PrimitiveDistance primitive_distance(int p, const Eigen::Vector3d& point) const;
+
   SphereMesh sphere_mesh_;
   std::vector<SphereMeshPrimitive> primitives_;
+  std::vector<RoundCone> cones_;
+  std::vector<Slab> slabs_;
+  int cone_start_ = 0, slab_start_ = 0;
   AabbTree tree_;
   Eigen::Vector3d bounds_min_, bounds_max_;
 };
