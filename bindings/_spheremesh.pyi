@@ -123,7 +123,7 @@ def boundary_mesh(spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
 
 def approximation_error(input_vertices: np.ndarray, input_triangles: np.ndarray,
                         spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
-                        samples: int = 200000, resolution: int = 256) -> dict[str, float]:
+                        samples: int = 200000, resolution: int = 128) -> dict[str, float]:
     """The paper's measures between an input mesh (vertices (n, 3), triangles (m, 3)) and a
     sphere-mesh, as `spheremesh evaluate --json`: {"hausdorff", "m12" (input -> sphere-mesh),
     "m21" (sphere-mesh -> input)}, in percent of the input's bounding-box diagonal. `samples`

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
+#include <vector>
 
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/errors.h"
+#include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_mesh_distance.h"
 #include "spheremesh/surface_sampling.h"
 #include "spheremesh/triangle_mesh_distance.h"
@@ -28,15 +31,103 @@ Eigen::VectorXd distances_at(const Vertices& points, const DistanceToOther& dist
   return result;
 }
 
-// Mean of distance(p) over the area samples of `surface`, max over those and its vertices.
-// Sums run in a fixed order, so the figures do not depend on the number of threads.
+// A piece of a triangle in the search for the maximum: its corners, the distance at its
+// centroid and how far the distance can rise inside it (the centroid's farthest corner: the
+// distance to a set is 1-Lipschitz).
+struct TrianglePiece {
+  Eigen::Vector3d a, b, c;
+  double centroid_value, rise;
+  double bound() const { return centroid_value + rise; }
+  bool operator<(const TrianglePiece& other) const { return bound() < other.bound(); }
+};
+
+constexpr size_t kSeedTriangles = 128;        // at most, before adding their one-rings
+constexpr int kRefinementEvaluations = 32768; // distance evaluations the search may spend
+constexpr double kMaximumTolerance = 1e-6;    // of the surface's box diagonal: close enough
+
+// Raises `maximum` towards the true maximum of distance() over `surface`: the triangles of
+// the kSeedTriangles highest points and their one-rings (which may hold no point) are split
+// 1-to-4, most promising piece first, until no piece can beat the maximum by the tolerance or
+// the evaluations are spent. Sampling alone misses a maximum inside a triangle
+// (the union is not convex, so a triangle's farthest point can lie anywhere in it) and finds
+// it only as closely as the samples fall; this makes it independent of the sample count.
+// `point_triangle[i]` is point i's triangle (-1: none), `values[i]` its distance.
 template <class DistanceToOther>
-OneSided measure_one_side(const TriangleMesh& surface, int sample_count, const DistanceToOther& distance) {
-  const Eigen::VectorXd at_samples = distances_at(sample_surface(surface, sample_count), distance);
+double refine_maximum(const TriangleMesh& surface, const MeshAdjacency& adjacency,
+                      const std::vector<int>& point_triangle, const Eigen::VectorXd& values, double maximum,
+                      const DistanceToOther& distance) {
+  const double tolerance = kMaximumTolerance * bounding_box_diagonal(surface.vertices);
+  auto corner = [&](int t, int k) -> Eigen::Vector3d { return surface.vertices.row(surface.triangles(t, k)).transpose(); };
+  // The distinct triangles of the highest values: a peak's own triangle has the best
+  // chance of holding the maximum, whatever the sizes of the other triangles.
+  std::vector<int> order(values.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int i, int j) { return values[i] > values[j]; });
+  std::vector<int> seed_triangles;
+  for (size_t n = 0; n < order.size() && seed_triangles.size() < kSeedTriangles; ++n) {
+    const int t = point_triangle[order[n]];
+    if (t >= 0 && std::find(seed_triangles.begin(), seed_triangles.end(), t) == seed_triangles.end())
+      seed_triangles.push_back(t);
+  }
+  for (size_t s = 0, count = seed_triangles.size(); s < count; ++s) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = surface.triangles(seed_triangles[s], k);
+      for (int n = adjacency.triangle_offsets[v]; n < adjacency.triangle_offsets[v + 1]; ++n)
+        seed_triangles.push_back(adjacency.vertex_triangles[n]);
+    }
+  }
+  std::sort(seed_triangles.begin(), seed_triangles.end());
+  seed_triangles.erase(std::unique(seed_triangles.begin(), seed_triangles.end()), seed_triangles.end());
+
+  auto piece = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector3d centroid = (a + b + c) / 3.0;
+    const double rise = std::sqrt(std::max({(a - centroid).squaredNorm(), (b - centroid).squaredNorm(),
+                                            (c - centroid).squaredNorm()}));
+    return TrianglePiece{a, b, c, distance(centroid), rise};
+  };
+  std::priority_queue<TrianglePiece> pieces;
+  for (int t : seed_triangles) {
+    const TrianglePiece whole = piece(corner(t, 0), corner(t, 1), corner(t, 2));
+    maximum = std::max(maximum, whole.centroid_value);
+    pieces.push(whole);
+  }
+  for (int evaluations = 0; !pieces.empty() && evaluations < kRefinementEvaluations; evaluations += 4) {
+    const TrianglePiece top = pieces.top();
+    if (top.bound() <= maximum + tolerance) break;
+    pieces.pop();
+    const Eigen::Vector3d ab = 0.5 * (top.a + top.b), bc = 0.5 * (top.b + top.c), ca = 0.5 * (top.c + top.a);
+    for (const TrianglePiece& child : {piece(top.a, ab, ca), piece(ab, top.b, bc), piece(ca, bc, top.c), piece(ab, bc, ca)}) {
+      maximum = std::max(maximum, child.centroid_value);
+      pieces.push(child);
+    }
+  }
+  return maximum;
+}
+
+// Mean of distance(p) over the area samples of `surface`; max over those, the vertices when
+// `with_vertices` (an input's corners are where its maxima often sit; a boundary mesh's are
+// arbitrary grid crossings) and the refinement around the worst of them. Sums run in a fixed
+// order, so the figures do not depend on the number of threads.
+template <class DistanceToOther>
+OneSided measure_one_side(const TriangleMesh& surface, int sample_count, bool with_vertices,
+                          const DistanceToOther& distance) {
+  std::vector<int> point_triangle;
+  const Vertices samples = sample_surface(surface, sample_count, point_triangle);
+  Eigen::VectorXd values = distances_at(samples, distance);
   OneSided result;
-  result.mean = at_samples.sum() / std::max<Eigen::Index>(1, at_samples.size());
-  result.max = at_samples.size() > 0 ? at_samples.maxCoeff() : 0.0;
-  if (surface.vertices.rows() > 0) result.max = std::max(result.max, distances_at(surface.vertices, distance).maxCoeff());
+  result.mean = values.sum() / std::max<Eigen::Index>(1, values.size());
+  const MeshAdjacency adjacency = mesh_adjacency(surface);
+  if (with_vertices) {
+    const Eigen::VectorXd at_vertices = distances_at(surface.vertices, distance);
+    values.conservativeResize(values.size() + at_vertices.size());
+    for (Eigen::Index v = 0; v < at_vertices.size(); ++v) {
+      values[samples.rows() + v] = at_vertices[v];
+      const int first = adjacency.triangle_offsets[v];
+      point_triangle.push_back(first < adjacency.triangle_offsets[v + 1] ? adjacency.vertex_triangles[first] : -1);
+    }
+  }
+  result.max = values.size() > 0 ? values.maxCoeff() : 0.0;
+  result.max = refine_maximum(surface, adjacency, point_triangle, values, result.max, distance);
   return result;
 }
 
@@ -64,10 +155,10 @@ ApproximationError measure_error(const TriangleMesh& input, const TriangleMesh& 
   check_sampled_surface(input, "the input", sampling);
   check_sampled_surface(approximation, "the approximation", sampling);
   const TriangleMeshDistance to_input(input), to_approximation(approximation);
-  const OneSided forward = measure_one_side(input, sampling.samples, [&](const Eigen::Vector3d& p) {
+  const OneSided forward = measure_one_side(input, sampling.samples, true, [&](const Eigen::Vector3d& p) {
     return to_approximation.closest(p).distance;
   });
-  const OneSided backward = measure_one_side(approximation, sampling.samples, [&](const Eigen::Vector3d& p) {
+  const OneSided backward = measure_one_side(approximation, sampling.samples, true, [&](const Eigen::Vector3d& p) {
     return to_input.closest(p).distance;
   });
   return combine(input, forward, backward);
@@ -88,7 +179,7 @@ ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& ap
     const Eigen::Vector3d projected = to_union.closest(p).closest_point;
     return std::abs(to_union.signed_distance(projected)) <= on_surface ? projected : p;
   };
-  const OneSided forward = measure_one_side(input, sampling.samples, [&](const Eigen::Vector3d& p) {
+  const OneSided forward = measure_one_side(input, sampling.samples, true, [&](const Eigen::Vector3d& p) {
     const double signed_distance = to_union.signed_distance(p);
     if (signed_distance >= 0.0) return signed_distance;
     // Inside, -signed_distance is only a lower bound of the depth (SphereMeshDistance); the
@@ -97,7 +188,7 @@ ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& ap
     const Eigen::Vector3d nearest = onto_exact_surface(to_boundary.closest(p).closest_point);
     return std::max(-signed_distance, (nearest - p).norm());
   });
-  const OneSided backward = measure_one_side(boundary.mesh, sampling.samples, [&](const Eigen::Vector3d& p) {
+  const OneSided backward = measure_one_side(boundary.mesh, sampling.samples, false, [&](const Eigen::Vector3d& p) {
     return to_input.closest(onto_exact_surface(p)).distance;
   });
   return combine(input, forward, backward);

@@ -10,6 +10,12 @@
 namespace spheremesh {
 
 Vertices sample_surface(const TriangleMesh& mesh, int sample_count) {
+  std::vector<int> sample_triangle;
+  return sample_surface(mesh, sample_count, sample_triangle);
+}
+
+Vertices sample_surface(const TriangleMesh& mesh, int sample_count, std::vector<int>& sample_triangle) {
+  sample_triangle.clear();
   if (sample_count < 0) throw InputError("sample count " + std::to_string(sample_count) + " is negative");
   const Eigen::Index triangle_count = mesh.triangles.rows();
   Eigen::VectorXd area(triangle_count);
@@ -27,6 +33,7 @@ Vertices sample_surface(const TriangleMesh& mesh, int sample_count) {
   const double g = 1.32471795724474602596;
   const double step_u = 1.0 / g, step_v = 1.0 / (g * g);
   Vertices samples(sample_count, 3);
+  sample_triangle.resize(sample_count);
   const double spacing = total / sample_count;
   double cumulative = 0.0;
   Eigen::Index next = 0;  // next sample k sits at area (k + 1/2) · spacing
@@ -38,6 +45,7 @@ Vertices sample_surface(const TriangleMesh& mesh, int sample_count) {
     while (next < sample_count && (next + 0.5) * spacing < cumulative) {
       double u = std::fmod(0.5 + step_u * next, 1.0), v = std::fmod(0.5 + step_v * next, 1.0);
       if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
+      sample_triangle[next] = static_cast<int>(t);
       samples.row(next++) = (a + u * ab + v * ac).transpose();
     }
   }
@@ -47,7 +55,10 @@ Vertices sample_surface(const TriangleMesh& mesh, int sample_count) {
     const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)).transpose();
     const Eigen::Vector3d centroid = (a + mesh.vertices.row(mesh.triangles(t, 1)).transpose() +
                                       mesh.vertices.row(mesh.triangles(t, 2)).transpose()) / 3.0;
-    while (next < sample_count) samples.row(next++) = centroid.transpose();
+    while (next < sample_count) {
+      sample_triangle[next] = static_cast<int>(t);
+      samples.row(next++) = centroid.transpose();
+    }
   }
   return samples;
 }

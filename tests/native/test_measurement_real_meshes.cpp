@@ -78,6 +78,23 @@ TEST_P(MeasurementOnRealMeshes, SphereMeshPathAgreesWithBruteForceAndDenseBounda
   EXPECT_NEAR(measured.mean_approximation_to_input * percent, dense.mean_approximation_to_input * percent, 0.05);
 }
 
+// The maxima are refined around the worst samples, so they no longer depend on where the
+// samples fall: elk used to give a Hausdorff distance of 2.864 % with 100k samples and 2.944 %
+// with 150k (a maximum inside a triangle, found only when a sample came near it).
+TEST(MeasurementOnRealMeshes, MaximaDoNotDependOnTheSampleCount) {
+  const std::string path = real_mesh_dir() + "/elk.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " missing: run tools/fetch_meshes.py";
+  const Approximation approximation = approximate(read_mesh(path), 45, DecimationOptions{});
+  ErrorSampling fewer, more;
+  fewer.samples = 100000;
+  more.samples = 150000;
+  const ApproximationError a = measure_error(approximation.prepared.mesh, approximation.level.sphere_mesh, fewer);
+  const ApproximationError b = measure_error(approximation.prepared.mesh, approximation.level.sphere_mesh, more);
+  const double percent = 100.0 / a.bounding_box_diagonal;
+  EXPECT_NEAR(a.max_input_to_approximation * percent, b.max_input_to_approximation * percent, 0.002);
+  EXPECT_NEAR(a.max_approximation_to_input * percent, b.max_approximation_to_input * percent, 0.002);
+}
+
 INSTANTIATE_TEST_SUITE_P(PaperModels, MeasurementOnRealMeshes,
                          testing::Values(RealMeshCase{"elephant.off", 45}, RealMeshCase{"elk.off", 45},
                                          RealMeshCase{"eight.off", 50}),

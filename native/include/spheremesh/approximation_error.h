@@ -13,8 +13,11 @@ struct ErrorSampling {
 };
 
 /// Distances in the input's units. Means are over the area samples (area-weighted means over
-/// the surface); maxima over the area samples and the vertices. A maximum inside a triangle
-/// (possible: the union is not convex) is found only as closely as the samples fall.
+/// the surface). Maxima are over the area samples and the vertices, then refined: the
+/// triangles around the worst points are split 1-to-4, most promising piece first (the
+/// distance is 1-Lipschitz), until no piece can gain more than 1e-6 of the diagonal or 32768
+/// evaluations are spent. A maximum inside a triangle (possible: the union is not convex) is so
+/// found wherever the samples fall, and does not depend on the sample count.
 struct ApproximationError {
   double hausdorff = 0.0;                    // max of the two one-sided maxima
   double max_input_to_approximation = 0.0;
@@ -34,7 +37,8 @@ ApproximationError measure_error(const TriangleMesh& input, const TriangleMesh& 
 /// slabs. Input → approximation: the exact distance for input points outside the union; for
 /// points inside, the distance to the boundary mesh (boundary_mesh.h at
 /// sampling.boundary_resolution), whose vertices lie on the exact boundary. Approximation →
-/// input: samples of that boundary mesh. InputError for an empty sphere-mesh.
+/// input: samples of that boundary mesh moved onto the exact surface (not its vertices:
+/// arbitrary grid crossings, left to the refinement). InputError for an empty sphere-mesh.
 ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& approximation,
                                  const ErrorSampling& sampling = {});
 

@@ -1,6 +1,8 @@
 #pragma once
 // Deterministic, area-uniform point samples on a triangle mesh, for measuring distances
 // between surfaces (Metro-style: means over area samples, maxima over those and the vertices).
+#include <vector>
+
 #include "spheremesh/triangle_mesh.h"
 
 namespace spheremesh {
@@ -11,5 +13,8 @@ namespace spheremesh {
 /// the same points. Returns #samples x 3 (fewer than asked only when the total area is 0: then
 /// none). Throws InputError if sample_count < 0; validate the mesh first.
 Vertices sample_surface(const TriangleMesh& mesh, int sample_count);
+
+/// As above; `sample_triangle` receives each sample's triangle (resized to #samples).
+Vertices sample_surface(const TriangleMesh& mesh, int sample_count, std::vector<int>& sample_triangle);
 
 }  // namespace spheremesh
