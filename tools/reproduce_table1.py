@@ -11,6 +11,7 @@ import argparse
 import json
 import pathlib
 import platform
+import re
 import subprocess
 import sys
 import tempfile
@@ -63,36 +64,99 @@ def off_counts(path):
     raise ValueError(f"{path}: no OFF header")
 
 
+# `spheremesh evaluate` without --json also prints the two one-sided maxima, which say on
+# which side a Hausdorff distance lies (the --json object is fixed by CONTRACT.md).
+EVALUATE_LINES = re.compile(
+    r"hausdorff\s+(?P<hausdorff>[\d.]+) %\s+\(input->approx max (?P<h12>[\d.]+) %, "
+    r"approx->input max (?P<h21>[\d.]+) %\)\s+m12\s+(?P<m12>[\d.]+) %.*?\s+m21\s+(?P<m21>[\d.]+) %", re.S)
+
+
+def evaluate(tool, mesh, approximation):
+    """(figures {hausdorff, h12, h21, m12, m21} in percent of the diagonal, seconds)."""
+    output, seconds = run([tool, "evaluate", mesh, approximation])
+    match = EVALUATE_LINES.search(output)
+    if not match:
+        sys.exit(f"unexpected output of spheremesh evaluate {mesh} {approximation}:\n{output}")
+    return {key: float(value) for key, value in match.groupdict().items()}, seconds
+
+
 def measure(tool, mesh, spheres, workdir):
     stem = mesh.stem
     sm_path, qem_path = workdir / f"{stem}.json", workdir / f"{stem}_qem.off"
     _, sm_seconds = run([tool, "approximate", mesh, "--spheres", spheres, "-o", sm_path])
     sm = json.loads(sm_path.read_text())
     _, qem_seconds = run([tool, "qem", mesh, "--vertices", spheres, "-o", qem_path])
-    sm_eval, sm_eval_seconds = run([tool, "evaluate", mesh, sm_path, "--json"])
-    qem_eval, qem_eval_seconds = run([tool, "evaluate", mesh, qem_path, "--json"])
+    sm_figures, sm_eval_seconds = evaluate(tool, mesh, sm_path)
+    qem_figures, qem_eval_seconds = evaluate(tool, mesh, qem_path)
     qem_vertices, qem_faces = off_counts(qem_path)
     return {
         "input": off_counts(mesh),
         "sm_counts": (len(sm["spheres"]), len(sm["edges"]), len(sm["triangles"])),
         "qem_counts": (qem_vertices, qem_faces),
-        "sm": json.loads(sm_eval), "qem": json.loads(qem_eval),
+        "sm": sm_figures, "qem": qem_figures,
         "seconds": (sm_seconds, qem_seconds, sm_eval_seconds, qem_eval_seconds),
     }
 
 
+METRICS = (("H", "hausdorff"), ("M12", "m12"), ("M21", "m21"))
+
+
+def paper_misses(row, paper):
+    """[(metric, ours, paper's)] where ours is above the paper's figure."""
+    if not paper:
+        return []
+    return [(name, row["sm"][key], paper[1 + k]) for k, (name, key) in enumerate(METRICS)
+            if row["sm"][key] > paper[1 + k]]
+
+
+def qem_misses(row):
+    """[(metric, ours, QEM's)] among H and M12 where the sphere-mesh is not below QEM."""
+    return [(name, row["sm"][key], row["qem"][key]) for name, key in METRICS[:2]
+            if row["sm"][key] >= row["qem"][key]]
+
+
 def verdict(row, paper):
-    sm, qem = row["sm"], row["qem"]
     notes = []
     if paper:
-        misses = [name for name, ours, theirs in
-                  (("H", sm["hausdorff"], paper[1]), ("M12", sm["m12"], paper[2]), ("M21", sm["m21"], paper[3]))
-                  if ours > theirs]
-        notes.append("≤ paper" if not misses else "above paper: " + ", ".join(misses))
-    beaten = [name for name, a, b in (("H", sm["hausdorff"], qem["hausdorff"]), ("M12", sm["m12"], qem["m12"]))
-              if a >= b]
-    notes.append("H, M12 < QEM" if not beaten else "not below QEM: " + ", ".join(beaten))
+        misses = paper_misses(row, paper)
+        notes.append("≤ paper" if not misses else "above paper: " + ", ".join(m[0] for m in misses))
+    beaten = qem_misses(row)
+    notes.append("H, M12 < QEM" if not beaten else "not below QEM: " + ", ".join(m[0] for m in beaten))
     return "; ".join(notes)
+
+
+def figures_text(misses, whose):
+    return ", ".join(f"{name} {ours:.3f} vs {whose} {theirs:.3f} ({ours / theirs:.2f}×)"
+                     for name, ours, theirs in misses)
+
+
+def hausdorff_side(figures):
+    """Which one-sided maximum makes the sphere-mesh's Hausdorff distance, and what that means."""
+    if figures["h12"] >= figures["h21"]:
+        return (f"its Hausdorff distance is input → sphere-mesh ({figures['h12']:.3f}; the other way "
+                f"{figures['h21']:.3f}): a part of the input that no primitive reaches")
+    return (f"its Hausdorff distance is sphere-mesh → input ({figures['h21']:.3f}; the other way "
+            f"{figures['h12']:.3f}): a primitive bulging beyond the input")
+
+
+def miss_note(name, spheres, paper_name, row):
+    """A generated sentence on what misses the quality goal for one model, or None."""
+    paper = PAPER.get(paper_name)
+    by_paper, by_qem = paper_misses(row, paper), qem_misses(row)
+    if not by_paper and not by_qem:
+        return None
+    parts = []
+    if by_paper:
+        parts.append(f"above the paper's {paper_name} ({paper[0]} vertices; ours {row['input'][0]}): "
+                     + figures_text(by_paper, "paper"))
+    if by_qem:
+        parts.append("not below QEM at the same count: " + figures_text(by_qem, "QEM"))
+    if any(m[0] == "H" for m in by_paper + by_qem):
+        parts.append(hausdorff_side(row["sm"]))
+    if row["qem_counts"][0] != spheres:
+        parts.append(f"QEM ended at {row['qem_counts'][0]} vertices, not {spheres}, so the two are not "
+                     "at the same count")
+    return f"- **{name}** ({spheres} spheres): " + "; ".join(parts) + "."
 
 
 def write_report(rows, out, tool):
@@ -104,9 +168,9 @@ def write_report(rows, out, tool):
         "",
         "Distances in percent of the input's bounding-box diagonal: H = Hausdorff, M12 = mean input →",
         "approximation, M21 = mean approximation → input; measured by `spheremesh evaluate` (default",
-        "sampling: 200000 area samples per surface plus vertices; sphere-mesh boundary at 256 cells,",
-        "see docs/measurement.md). QEM: OpenMesh's decimater (quadrics + normal-flip veto) to as many",
-        "vertices as spheres.",
+        "sampling: 200000 area samples per surface, maxima also over the input's vertices and refined",
+        "around the worst points; sphere-mesh boundary at 128 cells; see docs/measurement.md). QEM:",
+        "OpenMesh's decimater (quadrics + normal-flip veto) to as many vertices as spheres.",
         "",
         "**Our meshes are not the paper's**: the CGAL data set's camel, elk, hand and elephant have",
         "other resolutions (and possibly other poses or scans) than the paper's (its #V in brackets),",
@@ -127,6 +191,13 @@ def write_report(rows, out, tool):
             lines.append(
                 f"| *paper: {paper_name} ({paper[0]})* | | {spheres} | | *{paper[1]:.3f}* | *{paper[2]:.3f}* | "
                 f"*{paper[3]:.3f}* | | *{paper[4]:.3f}* | *{paper[5]:.3f}* | *{paper[6]:.3f}* | |")
+    notes = [note for note in (miss_note(name, spheres, paper_name, row)
+                               for name, spheres, paper_name, row in rows) if note]
+    lines += ["", "## What misses the quality goal", "",
+              "The goal: H, M12 and M21 at or below the paper's for the models it shows, H and M12 below",
+              "QEM's at the same number of primitives for every model. Generated from the table above;",
+              "percent of the diagonal."]
+    lines += [""] + (notes or ["Nothing: every model meets the goal."])
     lines += [
         "",
         "## Timings (seconds, wall clock, including reading the files)",
