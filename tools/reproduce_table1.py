@@ -134,9 +134,9 @@ def hausdorff_side(figures):
     """Which one-sided maximum makes the sphere-mesh's Hausdorff distance, and what that means."""
     if figures["h12"] >= figures["h21"]:
         return (f"its Hausdorff distance is input → sphere-mesh ({figures['h12']:.3f}; the other way "
-                f"{figures['h21']:.3f}): a part of the input that no primitive reaches")
+                f"{figures['h21']:.3f}): a part of the input lies that far from the sphere-mesh's surface")
     return (f"its Hausdorff distance is sphere-mesh → input ({figures['h21']:.3f}; the other way "
-            f"{figures['h12']:.3f}): a primitive bulging beyond the input")
+            f"{figures['h12']:.3f}): a part of the sphere-mesh's surface lies that far from the input")
 
 
 def miss_note(name, spheres, paper_name, row):
