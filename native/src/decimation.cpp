@@ -68,7 +68,8 @@ class Decimator {
     leaf_count_ = n;
     quadric_ = vertex_quadrics(mesh, importance, options.point_pull);
     quadric_.resize(max_nodes);
-    width_ = vertex_widths(mesh);
+    WidthProjections projections;
+    vertex_widths(mesh, adjacency, width_, projections);
     width_.resize(max_nodes);
     centre_.resize(max_nodes);
     radius_.assign(max_nodes, 0.0);

@@ -37,13 +37,14 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   if (normalised.triangles.rows() != hierarchy.mesh.triangles.rows() ||
       normalised.triangles != hierarchy.mesh.triangles) {
     normalised.triangles = hierarchy.mesh.triangles;
+    adjacency_ = mesh_adjacency(normalised);
   }
 
   // 2. Leaf ingredients from the new positions.
   std::vector<SphereQuadric>& quadrics = quadrics_;
   std::vector<WidthIntervals>& widths = widths_;
   vertex_quadrics(normalised, hierarchy.importance, hierarchy.options.point_pull, quadrics);
-  vertex_widths(normalised, widths, projections_);
+  vertex_widths(normalised, adjacency_, widths, projections_);
 
   // 3. Internal nodes in collapse order. Every node is consumed once, by its parent, so the
   //    parent's quadric and intervals overwrite its first child's slot: the leaf buffers are

@@ -101,46 +101,48 @@ void vertex_quadrics(const TriangleMesh& mesh, const Eigen::VectorXd& importance
 std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh) {
   std::vector<WidthIntervals> widths;
   WidthProjections projections;
-  vertex_widths(mesh, widths, projections);
+  vertex_widths(mesh, mesh_adjacency(mesh), widths, projections);
   return widths;
 }
 
-void vertex_widths(const TriangleMesh& mesh, std::vector<WidthIntervals>& widths,
-                   WidthProjections& projection) {
+void vertex_widths(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                   std::vector<WidthIntervals>& widths, WidthProjections& projection) {
   using Projection = WidthProjections::value_type;
   const auto& directions = width_directions();
-  const Eigen::Index n = mesh.vertices.rows();
+  const int n = static_cast<int>(mesh.vertices.rows());
   projection.resize(n);
   widths.resize(n);
 #pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d x = mesh.vertices.row(i).transpose();
     for (int d = 0; d < kWidthDirectionCount; ++d) projection[i][d] = static_cast<float>(x.dot(directions[d]));
-    widths[i] = WidthIntervals::empty();
-    widths[i].include(projection[i]);
   }
   // Projection is linear: the cell corners' projections are averages of the vertices' ones.
-  // Vertex k's cell in a triangle has corners k, the midpoints of its two sides and the centroid.
-  Projection middle[3], centroid;
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const int v[3] = {mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2)};
-    const Projection &a = projection[v[0]], &b = projection[v[1]], &c = projection[v[2]];
-#pragma omp simd
-    for (int d = 0; d < kWidthDirectionCount; ++d) {
-      middle[0][d] = 0.5f * (a[d] + b[d]);  // side 0-1
-      middle[1][d] = 0.5f * (b[d] + c[d]);  // side 1-2
-      middle[2][d] = 0.5f * (c[d] + a[d]);  // side 2-0
-      centroid[d] = (a[d] + b[d] + c[d]) * (1.0f / 3.0f);
-    }
-    for (int k = 0; k < 3; ++k) {
-      WidthIntervals& w = widths[v[k]];
-      const Projection &before = middle[(k + 2) % 3], &after = middle[k];
+  // Vertex i's cell in a triangle has corners i, the midpoints of its two sides at i and the
+  // centroid. Gathered per vertex (so both cores can work without sharing a vertex), with
+  // each average summed in a fixed order so that the result does not depend on the thread.
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int i = 0; i < n; ++i) {
+    WidthIntervals w = WidthIntervals::empty();
+    const Projection& own = projection[i];
+    w.include(own);
+    for (int k = adjacency.triangle_offsets[i]; k < adjacency.triangle_offsets[i + 1]; ++k) {
+      const int t = adjacency.vertex_triangles[k];
+      const int c0 = mesh.triangles(t, 0), c1 = mesh.triangles(t, 1), c2 = mesh.triangles(t, 2);
+      const int corner = c0 == i ? 0 : (c1 == i ? 1 : 2);
+      const Projection& next = projection[corner == 0 ? c1 : (corner == 1 ? c2 : c0)];
+      const Projection& previous = projection[corner == 0 ? c2 : (corner == 1 ? c0 : c1)];
+      const Projection &a = projection[c0], &b = projection[c1], &c = projection[c2];
 #pragma omp simd
       for (int d = 0; d < kWidthDirectionCount; ++d) {
-        w.low[d] = lesser(w.low[d], lesser(lesser(before[d], after[d]), centroid[d]));
-        w.high[d] = greater(w.high[d], greater(greater(before[d], after[d]), centroid[d]));
+        const float to_next = 0.5f * (own[d] + next[d]);
+        const float to_previous = 0.5f * (own[d] + previous[d]);
+        const float centroid = (a[d] + b[d] + c[d]) * (1.0f / 3.0f);
+        w.low[d] = lesser(w.low[d], lesser(lesser(to_next, to_previous), centroid));
+        w.high[d] = greater(w.high[d], greater(greater(to_next, to_previous), centroid));
       }
     }
+    widths[i] = w;
   }
 }
 

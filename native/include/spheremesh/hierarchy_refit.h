@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "spheremesh/collapse_hierarchy.h"
+#include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_quadric.h"
 #include "spheremesh/triangle_mesh.h"
 #include "spheremesh/vertex_quadrics.h"
@@ -37,6 +38,7 @@ class HierarchyRefitter {
   std::vector<SphereQuadric> quadrics_;
   std::vector<WidthIntervals> widths_;
   WidthProjections projections_;
+  MeshAdjacency adjacency_;  // of the hierarchy's connectivity, built on the first refit
   std::vector<int> slot_;
 };
 

@@ -38,8 +38,9 @@ std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh);
 
 /// Per-vertex projections on the width directions: scratch space for vertex_widths.
 using WidthProjections = std::vector<std::array<float, kWidthDirectionCount>>;
-/// The same into `widths` (resized to #V), reusing its storage and `projections`'.
-void vertex_widths(const TriangleMesh& mesh, std::vector<WidthIntervals>& widths,
-                   WidthProjections& projections);
+/// The same into `widths` (resized to #V), reusing its storage and `projections`', with the
+/// mesh's adjacency (vertex -> triangles) given; in parallel over vertices.
+void vertex_widths(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                   std::vector<WidthIntervals>& widths, WidthProjections& projections);
 
 }  // namespace spheremesh
