@@ -7,42 +7,13 @@
 
 #include <Eigen/Geometry>
 
+#include "mesh_fixtures.h"
 #include "spheremesh/triangle_mesh.h"
 
 namespace spheremesh::test_shapes {
 
 /// Icosahedron subdivided `levels` times, vertices pushed onto the sphere (centre 0, `radius`).
-inline TriangleMesh icosphere(int levels, double radius) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                                    {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  for (auto& p : v) p.normalize();
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<int, int>, int> midpoint;
-    auto middle = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      const auto found = midpoint.find(key);
-      if (found != midpoint.end()) return found->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return midpoint[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<Eigen::Vector3i> finer;
-    for (const auto& tri : f) {
-      const int ab = middle(tri[0], tri[1]), bc = middle(tri[1], tri[2]), ca = middle(tri[2], tri[0]);
-      finer.insert(finer.end(), {{tri[0], ab, ca}, {tri[1], bc, ab}, {tri[2], ca, bc}, {ab, bc, ca}});
-    }
-    f = finer;
-  }
-  TriangleMesh mesh;
-  mesh.vertices.resize(v.size(), 3);
-  for (size_t i = 0; i < v.size(); ++i) mesh.vertices.row(i) = radius * v[i].transpose();
-  mesh.triangles.resize(f.size(), 3);
-  for (size_t i = 0; i < f.size(); ++i) mesh.triangles.row(i) = f[i].transpose();
-  return mesh;
-}
+inline TriangleMesh icosphere(int levels, double radius) { return fixtures::icosphere(levels, radius); }
 
 /// A capsule along z: the hull of spheres (0,0,0,radius) and (0,0,length,radius), meshed as a
 /// surface of revolution with `segments` around and `segments / 4` rings per cap.
