@@ -17,7 +17,6 @@ struct MeshAdjacency {
   std::vector<int> triangle_offsets;  // #V + 1
   std::vector<int> vertex_triangles;
 
-  int neighbour_count(int i) const { return neighbour_offsets[i + 1] - neighbour_offsets[i]; }
   /// True when an edge at vertex i belongs to a single triangle.
   bool on_boundary(int i) const;
 };
