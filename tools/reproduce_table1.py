@@ -198,6 +198,9 @@ def write_report(rows, out, tool):
               "QEM's at the same number of primitives for every model. Generated from the table above;",
               "percent of the diagonal."]
     lines += [""] + (notes or ["Nothing: every model meets the goal."])
+    if notes:
+        lines += ["", "Why, and what would fix it, as far as it has been measured: "
+                  "[docs/algorithm.md, Known limits](algorithm.md#known-limits-measured)."]
     lines += [
         "",
         "## Timings (seconds, wall clock, including reading the files)",
