@@ -43,8 +43,11 @@ def missing(cache):
 def download_package(workdir):
     # apt's sandbox user must be able to write the folder it downloads into.
     workdir.chmod(0o777)
-    subprocess.run(["apt-get", "download", "-q", PACKAGE], cwd=workdir, check=True,
-                   stdout=subprocess.DEVNULL)
+    download = ["apt-get", "download", "-q", PACKAGE]
+    if subprocess.run(download, cwd=workdir, stdout=subprocess.DEVNULL).returncode != 0:
+        # A fresh machine may have no package lists yet.
+        subprocess.run(["apt-get", "update", "-q"], check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(download, cwd=workdir, check=True, stdout=subprocess.DEVNULL)
     debs = sorted(workdir.glob(PACKAGE + "_*.deb"))
     if not debs:
         raise RuntimeError(f"apt-get download {PACKAGE} produced no .deb")
