@@ -15,7 +15,8 @@
 namespace spheremesh {
 namespace {
 
-// The queue holds at most one entry per node: its cheapest pair when the entry was made. Costs
+// The queue holds at most one current entry per node: its cheapest pair when the entry was made
+// (an entry pushed later supersedes it; superseded ones are dropped when they surface). Costs
 // of a node's other pairs are at least that, and pairs with a node made later are covered by
 // the new node's own entry, so a popped entry whose partner has since been merged is a valid
 // lower bound: it is re-scored then (lazily) and pushed again. An entry is current when its
@@ -23,7 +24,7 @@ namespace {
 //
 // Re-scoring is cheap: a pair's cost changes only when one of its nodes is merged away, so each
 // node remembers its few cheapest pairs (including those with nodes made since its scan) and
-// only rescans all its neighbours when all of those are gone.
+// only rescans all its neighbours when none of the remembered ones is known to be its best.
 struct Candidate {
   double cost;
   int node, partner;
