@@ -69,6 +69,8 @@ def off_counts(path):
 EVALUATE_LINES = re.compile(
     r"hausdorff\s+(?P<hausdorff>[\d.]+) %\s+\(input->approx max (?P<h12>[\d.]+) %, "
     r"approx->input max (?P<h21>[\d.]+) %\)\s+m12\s+(?P<m12>[\d.]+) %.*?\s+m21\s+(?P<m21>[\d.]+) %", re.S)
+# ... and, for a sphere-mesh with enclosed voids (filled, not measured), their share and reach.
+VOIDS_LINE = re.compile(r"voids\s+(?P<void_share>[\d.]+) %.*?up to (?P<void_max>[\d.]+) %")
 
 
 def evaluate(tool, mesh, approximation):
@@ -77,7 +79,11 @@ def evaluate(tool, mesh, approximation):
     match = EVALUATE_LINES.search(output)
     if not match:
         sys.exit(f"unexpected output of spheremesh evaluate {mesh} {approximation}:\n{output}")
-    return {key: float(value) for key, value in match.groupdict().items()}, seconds
+    figures = {key: float(value) for key, value in match.groupdict().items()}
+    voids = VOIDS_LINE.search(output)
+    figures.update({key: float(value) for key, value in voids.groupdict().items()} if voids
+                   else {"void_share": 0.0, "void_max": 0.0})
+    return figures, seconds
 
 
 def measure(tool, mesh, spheres, workdir):
@@ -125,6 +131,13 @@ def verdict(row, paper):
     return "; ".join(notes)
 
 
+def void_text(figures):
+    """'share % area, up to max': the enclosed voids of the union (not measured in H, M12, M21)."""
+    if figures["void_share"] == 0.0:
+        return "none"
+    return f"{figures['void_share']:.1f}% area, up to {figures['void_max']:.1f}"
+
+
 def figures_text(misses, whose):
     return ", ".join(f"{name} {ours:.3f} vs {whose} {theirs:.3f} ({ours / theirs:.2f}×)"
                      for name, ours, theirs in misses)
@@ -169,15 +182,18 @@ def write_report(rows, out, tool):
         "Distances in percent of the input's bounding-box diagonal: H = Hausdorff, M12 = mean input →",
         "approximation, M21 = mean approximation → input; measured by `spheremesh evaluate` (default",
         "sampling: 200000 area samples per surface, maxima also over the input's vertices and refined",
-        "around the worst points; sphere-mesh boundary at 128 cells; see docs/measurement.md). QEM:",
-        "OpenMesh's decimater (quadrics + normal-flip veto) to as many vertices as spheres.",
+        "around the worst points; sphere-mesh boundary at 128 cells; see docs/measurement.md). The",
+        "sphere-mesh's surface is the outer boundary of its union: enclosed voids (the inside of a",
+        "hollow shell of slabs, seen from nowhere outside) are filled; \"SM voids\" gives their share of",
+        "the union's boundary area and how far their walls get from the input. QEM: OpenMesh's",
+        "decimater (quadrics + normal-flip veto) to as many vertices as spheres.",
         "",
         "**Our meshes are not the paper's**: the CGAL data set's camel, elk, hand and elephant have",
         "other resolutions (and possibly other poses or scans) than the paper's (its #V in brackets),",
         "so the paper's figures are a reference to reach, not a like-for-like comparison.",
         "",
-        "| model | #V / #F | spheres | SM #S/#E/#T | SM H | SM M12 | SM M21 | QEM #V/#F | QEM H | QEM M12 | QEM M21 | verdict |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| model | #V / #F | spheres | SM #S/#E/#T | SM H | SM M12 | SM M21 | SM voids | QEM #V/#F | QEM H | QEM M12 | QEM M21 | verdict |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for name, spheres, paper_name, row in rows:
         sm, qem = row["sm"], row["qem"]
@@ -185,12 +201,12 @@ def write_report(rows, out, tool):
         lines.append(
             f"| {name} | {row['input'][0]} / {row['input'][1]} | {spheres} | "
             f"{'/'.join(map(str, row['sm_counts']))} | {sm['hausdorff']:.3f} | {sm['m12']:.3f} | {sm['m21']:.3f} | "
-            f"{row['qem_counts'][0]}/{row['qem_counts'][1]} | {qem['hausdorff']:.3f} | {qem['m12']:.3f} | "
+            f"{void_text(sm)} | {row['qem_counts'][0]}/{row['qem_counts'][1]} | {qem['hausdorff']:.3f} | {qem['m12']:.3f} | "
             f"{qem['m21']:.3f} | {verdict(row, paper)} |")
         if paper:
             lines.append(
                 f"| *paper: {paper_name} ({paper[0]})* | | {spheres} | | *{paper[1]:.3f}* | *{paper[2]:.3f}* | "
-                f"*{paper[3]:.3f}* | | *{paper[4]:.3f}* | *{paper[5]:.3f}* | *{paper[6]:.3f}* | |")
+                f"*{paper[3]:.3f}* | | | *{paper[4]:.3f}* | *{paper[5]:.3f}* | *{paper[6]:.3f}* | |")
     notes = [note for note in (miss_note(name, spheres, paper_name, row)
                                for name, spheres, paper_name, row in rows) if note]
     lines += ["", "## What misses the quality goal", "",

@@ -17,8 +17,9 @@ const char kUsage[] =
     "  Distances between the mesh INPUT and its approximation APPROX, in percent of INPUT's\n"
     "  bounding-box diagonal: the Hausdorff distance H, the mean distance M12 from INPUT to\n"
     "  APPROX and M21 from APPROX to INPUT (the paper's Table 1).\n"
-    "  APPROX is a sphere-mesh (.json), whose surface is the boundary of the union of its\n"
-    "  spheres, round cones and slabs, or a triangle mesh (OBJ, OFF, PLY, STL).\n"
+    "  APPROX is a sphere-mesh (.json), whose surface is the outer boundary of the union of its\n"
+    "  spheres, round cones and slabs (enclosed voids, e.g. inside a hollow shell of slabs, are\n"
+    "  filled; their share is printed apart), or a triangle mesh (OBJ, OFF, PLY, STL).\n"
     "  Sampling: each surface gets N points spread uniformly by area (deterministic: systematic\n"
     "  sampling of the cumulative area, R2 sequence inside triangles); means are over these.\n"
     "  Maxima are over them and the vertices of INPUT (and of a triangle-mesh APPROX), then\n"
@@ -78,8 +79,13 @@ int run_evaluate(int argc, char** argv) {
                 << error.max_input_to_approximation * percent << " %, approx->input max "
                 << error.max_approximation_to_input * percent << " %)\n"
                 << "m12       " << m12 << " %  (mean input->approx)\n"
-                << "m21       " << m21 << " %  (mean approx->input)\n"
-                << "(percent of the input's bounding-box diagonal " << std::defaultfloat
+                << "m21       " << m21 << " %  (mean approx->input)\n";
+      if (error.enclosed_void_area_fraction > 0.0) {
+        std::cout << "voids     " << 100.0 * error.enclosed_void_area_fraction
+                  << " % of the union's boundary area encloses voids (filled, not measured above), up to "
+                  << error.max_enclosed_void_to_input * percent << " % from the input\n";
+      }
+      std::cout << "(percent of the input's bounding-box diagonal " << std::defaultfloat
                 << error.bounding_box_diagonal << ")\n";
     }
     return 0;

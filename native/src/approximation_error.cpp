@@ -148,6 +148,16 @@ ApproximationError combine(const TriangleMesh& input, const OneSided& forward, c
   return error;
 }
 
+double surface_area(const TriangleMesh& mesh) {
+  double area = 0.0;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                          c = mesh.vertices.row(mesh.triangles(t, 2));
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return area;
+}
+
 }  // namespace
 
 ApproximationError measure_error(const TriangleMesh& input, const TriangleMesh& approximation,
@@ -169,9 +179,13 @@ ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& ap
   check_sampled_surface(input, "the input", sampling);
   const SphereMeshDistance to_union(approximation);
   if (to_union.primitives().empty()) throw InputError("the sphere-mesh has no sphere");
-  const BoundaryMesh boundary = boundary_mesh(to_union, sampling.boundary_resolution);
+  const BoundaryMesh boundary = boundary_mesh(to_union, sampling.boundary_resolution, /*mark_enclosed_voids=*/true);
   check_sampled_surface(boundary.mesh, "the sphere-mesh (all radii 0?)", sampling);
-  const TriangleMeshDistance to_input(input), to_boundary(boundary.mesh);
+  // The approximation is the union with its enclosed voids filled: its surface is the outer
+  // boundary. A void's walls (a hollow shell's inside) are seen from nowhere outside.
+  const TriangleMesh outer = boundary_part(boundary, false), voids = boundary_part(boundary, true);
+  const bool has_voids = voids.triangles.rows() > 0;
+  const TriangleMeshDistance to_input(input), to_boundary(boundary.mesh), to_outer(outer);
   // Moves a point of the boundary mesh's chords onto the exact surface: the nearest
   // primitive's surface point, unless another primitive covers it (at a crease: then as is).
   const double on_surface = 1e-9 * boundary.cell_size;
@@ -181,17 +195,28 @@ ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& ap
   };
   const OneSided forward = measure_one_side(input, sampling.samples, true, [&](const Eigen::Vector3d& p) {
     const double signed_distance = to_union.signed_distance(p);
-    if (signed_distance >= 0.0) return signed_distance;
-    // Inside, -signed_distance is only a lower bound of the depth (SphereMeshDistance); the
-    // distance to the boundary point found through the mesh is an upper bound, exact to
-    // second order in that point's offset from the true nearest point.
-    const Eigen::Vector3d nearest = onto_exact_surface(to_boundary.closest(p).closest_point);
-    return std::max(-signed_distance, (nearest - p).norm());
+    // Outside the union, unless in a void (its nearest boundary is a void's wall): exact.
+    if (signed_distance >= 0.0 && (!has_voids || !boundary.on_enclosed_void[to_boundary.closest(p).triangle]))
+      return signed_distance;
+    // Inside the union or a void, |signed distance| is only a lower bound of the distance to
+    // the outer boundary (SphereMeshDistance); the distance to the outer boundary point found
+    // through the mesh is an upper bound, exact to second order in that point's offset from
+    // the true nearest point.
+    const Eigen::Vector3d nearest = onto_exact_surface(to_outer.closest(p).closest_point);
+    return std::max(std::abs(signed_distance), (nearest - p).norm());
   });
-  const OneSided backward = measure_one_side(boundary.mesh, sampling.samples, false, [&](const Eigen::Vector3d& p) {
+  const OneSided backward = measure_one_side(outer, sampling.samples, false, [&](const Eigen::Vector3d& p) {
     return to_input.closest(onto_exact_surface(p)).distance;
   });
-  return combine(input, forward, backward);
+  ApproximationError error = combine(input, forward, backward);
+  if (has_voids) {
+    error.enclosed_void_area_fraction = surface_area(voids) / surface_area(boundary.mesh);
+    const Eigen::VectorXd void_distances = distances_at(voids.vertices, [&](const Eigen::Vector3d& p) {
+      return to_input.closest(p).distance;
+    });
+    error.max_enclosed_void_to_input = void_distances.maxCoeff();
+  }
+  return error;
 }
 
 }  // namespace spheremesh

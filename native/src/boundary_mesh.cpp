@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "spheremesh/errors.h"
+#include "spheremesh/mesh_adjacency.h"
 
 namespace spheremesh {
 
@@ -40,6 +41,7 @@ struct Grid {
 struct BlockSurface {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<long long> vertex_edge;         // per vertex: its grid edge's key
+  std::vector<long long> vertex_outside_point;  // per vertex: its edge's end outside the union
   std::vector<std::array<int, 3>> triangles;  // into `vertices`
 };
 
@@ -127,6 +129,9 @@ class TetrahedraMesher {
     surface_->vertices.push_back(surface_crossing(corner_point(low), corner_value[low], corner_point(high),
                                                   corner_value[high]));
     surface_->vertex_edge.push_back(key);
+    const int outside = corner_value[low] < 0.0 ? high : low;
+    surface_->vertex_outside_point.push_back(
+        grid_.point_index(cube[0] + (outside & 1), cube[1] + ((outside >> 1) & 1), cube[2] + ((outside >> 2) & 1)));
     vertex_of_edge_.emplace(key, index);
     return index;
   }
@@ -216,8 +221,8 @@ void mesh_narrow_band(const SphereMeshDistance& distance, const Grid& grid, cons
 }
 
 // The blocks' surfaces as one mesh, in block order (so the result does not depend on the
-// number of threads), each grid edge's vertex once.
-TriangleMesh merge_block_surfaces(const std::vector<BlockSurface>& surfaces) {
+// number of threads), each grid edge's vertex once; `outside_point` per merged vertex.
+TriangleMesh merge_block_surfaces(const std::vector<BlockSurface>& surfaces, std::vector<long long>& outside_point) {
   size_t vertex_count = 0, triangle_count = 0;
   for (const BlockSurface& surface : surfaces) {
     vertex_count += surface.vertices.size();
@@ -227,6 +232,8 @@ TriangleMesh merge_block_surfaces(const std::vector<BlockSurface>& surfaces) {
   vertex_of_edge.reserve(vertex_count);
   std::vector<Eigen::Vector3d> vertices;
   vertices.reserve(vertex_count);
+  outside_point.clear();
+  outside_point.reserve(vertex_count);
   TriangleMesh mesh;
   mesh.triangles.resize(static_cast<Eigen::Index>(triangle_count), 3);
   Eigen::Index next_triangle = 0;
@@ -235,7 +242,10 @@ TriangleMesh merge_block_surfaces(const std::vector<BlockSurface>& surfaces) {
     merged.resize(surface.vertices.size());
     for (size_t v = 0; v < surface.vertices.size(); ++v) {
       const auto [entry, added] = vertex_of_edge.emplace(surface.vertex_edge[v], static_cast<int>(vertices.size()));
-      if (added) vertices.push_back(surface.vertices[v]);
+      if (added) {
+        vertices.push_back(surface.vertices[v]);
+        outside_point.push_back(surface.vertex_outside_point[v]);
+      }
       merged[v] = entry->second;
     }
     for (const std::array<int, 3>& triangle : surface.triangles) {
@@ -248,9 +258,151 @@ TriangleMesh merge_block_surfaces(const std::vector<BlockSurface>& surfaces) {
   return mesh;
 }
 
+// Per grid point, min(signed distance, cell), evaluated only near the surface: the distance is
+// 1-Lipschitz, so a box of points whose centre is farther out than its half diagonal plus a
+// cell has every point a cell or more outside, and one deeper in than its half diagonal (the
+// distance inside is a lower bound of the depth) is inside throughout.
+void fill_clearance(const SphereMeshDistance& distance, const Grid& grid, const std::array<int, 3>& start,
+                    const std::array<int, 3>& size, std::vector<float>& clearance) {
+  const Eigen::Vector3d half = 0.5 * grid.cell * Eigen::Vector3d(size[0] - 1, size[1] - 1, size[2] - 1);
+  const double reach = half.norm() * (1.0 + 1e-9);
+  const bool leaf = size[0] <= kLeafCells && size[1] <= kLeafCells && size[2] <= kLeafCells;
+  const double centre_distance =
+      leaf ? 0.0 : distance.signed_distance(grid.point(start[0], start[1], start[2]) + half, reach + grid.cell);
+  const bool outside = centre_distance >= reach + grid.cell, inside = centre_distance < -reach;
+  if (leaf || outside || inside) {
+    for (int i = start[0]; i < start[0] + size[0]; ++i)
+      for (int j = start[1]; j < start[1] + size[1]; ++j)
+        for (int k = start[2]; k < start[2] + size[2]; ++k) {
+          clearance[grid.point_index(i, j, k)] = static_cast<float>(
+              outside  ? grid.cell
+              : inside ? -grid.cell
+                       : distance.signed_distance(grid.point(i, j, k), grid.cell));
+        }
+    return;
+  }
+  for (int child = 0; child < 8; ++child) {
+    std::array<int, 3> child_start = start, child_size;
+    bool empty = false;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int low_size = size[axis] > kLeafCells ? size[axis] / 2 : size[axis];
+      const bool high = (child >> axis) & 1;
+      child_size[axis] = high ? size[axis] - low_size : low_size;
+      if (high) child_start[axis] += low_size;
+      empty |= child_size[axis] == 0;
+    }
+    if (!empty) fill_clearance(distance, grid, child_start, child_size, clearance);
+  }
+}
+
+// Whether the segment from `from` to its grid neighbour `to` (both outside the union, with the
+// given clearances) misses the union: sphere tracing, the last stretch covered by `to`'s
+// clearance ball. A segment that grazes the surface closer than kGrazing cells, or needs more
+// than kTraceSteps steps, counts as blocked.
+bool step_is_clear(const SphereMeshDistance& distance, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                   double from_clearance, double to_clearance, double cell) {
+  constexpr int kTraceSteps = 24;
+  constexpr double kGrazing = 1e-4;
+  const Eigen::Vector3d direction = (to - from) / cell;
+  double travelled = from_clearance;
+  for (int step = 0; step < kTraceSteps; ++step) {
+    if (travelled + to_clearance >= cell) return true;
+    const double clearance = distance.signed_distance(from + travelled * direction, cell);
+    if (clearance < kGrazing * cell) return false;
+    travelled += clearance;
+  }
+  return false;
+}
+
+// Per grid point: 1 when a path from the grid's outer layer (a cell and a half outside the
+// union) reaches it through the union's exterior. A step between neighbours is taken when
+// their clearance balls cover it, or else when tracing it finds it clear, so no wall is crossed
+// however thin (a slab whose spheres have radius 0 is a wall of no thickness); gaps narrower
+// than about a cell count as closed.
+std::vector<char> exterior_grid_points(const SphereMeshDistance& distance, const Grid& grid,
+                                       std::vector<float>& clearance) {
+  const std::array<int, 3> points = {grid.cells[0] + 1, grid.cells[1] + 1, grid.cells[2] + 1};
+  clearance.assign(static_cast<size_t>(points[0]) * points[1] * points[2], 0.0f);
+  // Blocks of points (not cells) so that every point is written by one thread.
+  std::vector<std::array<int, 3>> block_starts;
+  for (int i = 0; i < points[0]; i += kBlockCells)
+    for (int j = 0; j < points[1]; j += kBlockCells)
+      for (int k = 0; k < points[2]; k += kBlockCells) block_starts.push_back({i, j, k});
+#pragma omp parallel for schedule(dynamic)
+  for (int block = 0; block < static_cast<int>(block_starts.size()); ++block) {
+    const std::array<int, 3>& start = block_starts[block];
+    std::array<int, 3> size;
+    for (int axis = 0; axis < 3; ++axis) size[axis] = std::min(kBlockCells, points[axis] - start[axis]);
+    fill_clearance(distance, grid, start, size, clearance);
+  }
+  std::vector<char> exterior(clearance.size(), 0);
+  std::vector<std::array<int, 3>> frontier = {{0, 0, 0}};
+  exterior[grid.point_index(0, 0, 0)] = 1;
+  while (!frontier.empty()) {
+    const std::array<int, 3> from = frontier.back();
+    frontier.pop_back();
+    const float from_clearance = clearance[grid.point_index(from[0], from[1], from[2])];
+    for (int neighbour = 0; neighbour < 6; ++neighbour) {
+      std::array<int, 3> to = from;
+      to[neighbour / 2] += neighbour % 2 ? 1 : -1;
+      if (to[neighbour / 2] < 0 || to[neighbour / 2] >= points[neighbour / 2]) continue;
+      const long long index = grid.point_index(to[0], to[1], to[2]);
+      if (exterior[index] || clearance[index] <= 0.0f) continue;
+      if (from_clearance + clearance[index] < grid.cell &&
+          !step_is_clear(distance, grid.point(from[0], from[1], from[2]), grid.point(to[0], to[1], to[2]),
+                         from_clearance, clearance[index], grid.cell))
+        continue;
+      exterior[index] = 1;
+      frontier.push_back(to);
+    }
+  }
+  return exterior;
+}
+
+// Per triangle of `mesh`: on an enclosed void or not. A triangle faces the outside ends of its
+// vertices' grid edges: one of them reached from outside makes it outer boundary, else one
+// clearly outside (a hundredth of a cell) makes it a void wall. Triangles whose ends all touch
+// the surface take the answer of the nearest decided triangles across shared vertices
+// (breadth first, in index order).
+std::vector<bool> enclosed_void_triangles(const TriangleMesh& mesh, const std::vector<long long>& outside_point,
+                                          const std::vector<char>& exterior, const std::vector<float>& clearance,
+                                          double cell) {
+  enum : signed char { kUndecided = -1, kOuter = 0, kVoid = 1 };
+  const Eigen::Index triangle_count = mesh.triangles.rows();
+  std::vector<signed char> side(triangle_count, kUndecided);
+  std::vector<int> decided;
+  for (Eigen::Index t = 0; t < triangle_count; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const long long point = outside_point[mesh.triangles(t, k)];
+      if (exterior[point]) {
+        side[t] = kOuter;
+        break;
+      }
+      if (clearance[point] >= 0.01 * cell) side[t] = kVoid;
+    }
+    if (side[t] != kUndecided) decided.push_back(static_cast<int>(t));
+  }
+  const MeshAdjacency adjacency = mesh_adjacency(mesh);
+  for (size_t next = 0; next < decided.size(); ++next) {
+    const int t = decided[next];
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.triangles(t, k);
+      for (int n = adjacency.triangle_offsets[v]; n < adjacency.triangle_offsets[v + 1]; ++n) {
+        const int other = adjacency.vertex_triangles[n];
+        if (side[other] != kUndecided) continue;
+        side[other] = side[t];
+        decided.push_back(other);
+      }
+    }
+  }
+  std::vector<bool> on_void(triangle_count);
+  for (Eigen::Index t = 0; t < triangle_count; ++t) on_void[t] = side[t] == kVoid;  // undecided: outer
+  return on_void;
+}
+
 }  // namespace
 
-BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution) {
+BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution, bool mark_enclosed_voids) {
   if (resolution < 2 || resolution > 2048) {
     throw InputError("boundary mesh resolution " + std::to_string(resolution) + " is outside [2, 2048]");
   }
@@ -287,12 +439,42 @@ BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution) {
       mesh_narrow_band(distance, grid, start, size, values, mesher);
     }
   }
-  result.mesh = merge_block_surfaces(surfaces);
+  std::vector<long long> outside_point;
+  result.mesh = merge_block_surfaces(surfaces, outside_point);
+  if (mark_enclosed_voids) {
+    std::vector<float> clearance;
+    const std::vector<char> exterior = exterior_grid_points(distance, grid, clearance);
+    result.on_enclosed_void = enclosed_void_triangles(result.mesh, outside_point, exterior, clearance, grid.cell);
+  }
   return result;
 }
 
-BoundaryMesh boundary_mesh(const SphereMesh& sphere_mesh, int resolution) {
-  return boundary_mesh(SphereMeshDistance(sphere_mesh), resolution);
+BoundaryMesh boundary_mesh(const SphereMesh& sphere_mesh, int resolution, bool mark_enclosed_voids) {
+  return boundary_mesh(SphereMeshDistance(sphere_mesh), resolution, mark_enclosed_voids);
+}
+
+TriangleMesh boundary_part(const BoundaryMesh& boundary, bool on_enclosed_void) {
+  if (boundary.on_enclosed_void.size() != static_cast<size_t>(boundary.mesh.triangles.rows()))
+    throw InputError("boundary_part needs a boundary mesh with its enclosed voids marked");
+  std::vector<int> new_index(boundary.mesh.vertices.rows(), -1);
+  std::vector<int> kept;
+  int vertex_count = 0;
+  for (Eigen::Index t = 0; t < boundary.mesh.triangles.rows(); ++t) {
+    if (boundary.on_enclosed_void[t] != on_enclosed_void) continue;
+    kept.push_back(static_cast<int>(t));
+    for (int k = 0; k < 3; ++k) {
+      int& index = new_index[boundary.mesh.triangles(t, k)];
+      if (index < 0) index = vertex_count++;
+    }
+  }
+  TriangleMesh part;
+  part.vertices.resize(vertex_count, 3);
+  for (Eigen::Index v = 0; v < boundary.mesh.vertices.rows(); ++v)
+    if (new_index[v] >= 0) part.vertices.row(new_index[v]) = boundary.mesh.vertices.row(v);
+  part.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (size_t n = 0; n < kept.size(); ++n)
+    for (int k = 0; k < 3; ++k) part.triangles(n, k) = new_index[boundary.mesh.triangles(kept[n], k)];
+  return part;
 }
 
 }  // namespace spheremesh

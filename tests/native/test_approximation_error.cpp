@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "closed_form_shapes.h"
+#include "mesh_fixtures.h"
 #include "spheremesh/approximation_error.h"
 #include "spheremesh/errors.h"
 
@@ -53,6 +54,29 @@ TEST(ApproximationError, IcosphereAgainstSmallerSphereIsRadiusGap) {
   EXPECT_NEAR(error.mean_input_to_approximation, 0.1, sag);
   EXPECT_NEAR(error.mean_approximation_to_input, 0.1, sag);
   EXPECT_NEAR(100 * error.hausdorff / error.bounding_box_diagonal, 100 * 0.1 / (2 * std::sqrt(3.0)), 1e-3);
+}
+
+// The unit sphere against a hollow shell just inside it: the slabs of an icosahedron inscribed
+// in radius 0.9 with spheres of radius 0.1, so the shell's outer side lies between 0.81 and 1
+// from the centre and its inner wall (an enclosed void) about 0.2 deeper. The inner wall, which
+// no one outside sees, is reported apart and not measured: the approximation is the filled
+// union, whose surface is within 0.2 of the sphere, while the void's walls are over 0.3 from it.
+TEST(ApproximationError, HollowShellIsMeasuredByItsOuterBoundary) {
+  const TriangleMesh icosahedron = fixtures::icosphere(0, 0.9);
+  SphereMesh shell;
+  shell.spheres.resize(icosahedron.vertices.rows(), 4);
+  shell.spheres.leftCols<3>() = icosahedron.vertices;
+  shell.spheres.col(3).setConstant(0.1);
+  shell.edges.resize(0, 2);
+  shell.triangles = icosahedron.triangles;
+  const ApproximationError error = measure_error(test_shapes::icosphere(4, 1.0), shell, kSampling);
+  EXPECT_LT(error.max_approximation_to_input, 0.2);
+  EXPECT_LT(error.max_input_to_approximation, 0.2);
+  EXPECT_GT(error.max_enclosed_void_to_input, 0.3);
+  EXPECT_GT(error.enclosed_void_area_fraction, 0.2);
+  EXPECT_LT(error.enclosed_void_area_fraction, 0.5);
+  // A single sphere encloses nothing.
+  EXPECT_EQ(measure_error(test_shapes::icosphere(4, 1.0), one_sphere(0.9), kSampling).enclosed_void_area_fraction, 0.0);
 }
 
 // A meshed capsule against its two spheres and their edge (a round cone with equal radii):

@@ -1,10 +1,12 @@
 // The boundary mesh of a sphere-mesh's union: closed, outward, and close to the exact surface.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
 #include "closed_form_shapes.h"
+#include "mesh_fixtures.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/surface_sampling.h"
@@ -92,6 +94,40 @@ TEST(BoundaryMesh, HausdorffToExactSurfaceWithinOneCell) {
     EXPECT_LT(hausdorff, previous);
     previous = hausdorff;
   }
+}
+
+// A hollow shell: the slabs of an icosahedron whose spheres (radius 0.1, centres on the unit
+// sphere) are far too small to fill it, the shape decimation leaves on thick parts. Its union's
+// boundary has an outer side and an enclosed void inside; every triangle facing the centre (an
+// outward normal pointing in, toward the void) must be marked, and no other. With one slab
+// removed, the void opens to the outside through a hole of many cells: nothing is enclosed.
+TEST(BoundaryMesh, MarksTheInsideOfAHollowShellAsAnEnclosedVoid) {
+  const TriangleMesh icosahedron = fixtures::icosphere(0);
+  SphereMesh shell;
+  shell.spheres.resize(icosahedron.vertices.rows(), 4);
+  shell.spheres.leftCols<3>() = icosahedron.vertices;
+  shell.spheres.col(3).setConstant(0.1);
+  shell.edges.resize(0, 2);
+  shell.triangles = icosahedron.triangles;
+  EXPECT_TRUE(boundary_mesh(shell, 48).on_enclosed_void.empty()) << "only marked when asked for";
+  const BoundaryMesh boundary = boundary_mesh(shell, 48, true);
+  const TriangleMesh& mesh = boundary.mesh;
+  ASSERT_EQ(boundary.on_enclosed_void.size(), static_cast<size_t>(mesh.triangles.rows()));
+  int void_count = 0, wrong = 0;
+  for (int t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                          c = mesh.vertices.row(mesh.triangles(t, 2));
+    const bool faces_centre = (b - a).cross(c - a).dot(a + b + c) < 0.0;
+    void_count += boundary.on_enclosed_void[t];
+    wrong += boundary.on_enclosed_void[t] != faces_centre;
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(void_count, mesh.triangles.rows() / 5);
+
+  SphereMesh open_shell = shell;
+  open_shell.triangles = shell.triangles.topRows(shell.triangles.rows() - 1);
+  const BoundaryMesh open_boundary = boundary_mesh(open_shell, 48, true);
+  EXPECT_EQ(std::count(open_boundary.on_enclosed_void.begin(), open_boundary.on_enclosed_void.end(), true), 0);
 }
 
 // Bad resolutions are refused; an empty sphere-mesh gives an empty mesh.

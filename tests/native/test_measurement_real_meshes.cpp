@@ -31,9 +31,10 @@ struct RealMeshCase {
 class MeasurementOnRealMeshes : public testing::TestWithParam<RealMeshCase> {};
 
 // The measure against a second way of computing it: input → approximation by brute force over
-// every primitive (no tree) for points outside the union, and the distance to a finer boundary
-// mesh for points inside; approximation → input from that finer boundary mesh taken as a plain
-// triangle mesh (no signed distance, no projection, another grid; the same sample count,
+// every primitive (no tree) for points outside the union and its enclosed voids, and the
+// distance to a finer outer boundary mesh for points inside either; approximation → input from
+// that finer outer boundary mesh taken as a plain triangle mesh (no signed distance, no
+// projection, another grid, its own flood fill of the exterior; the same sample count,
 // because maxima over samples of different densities differ by more than the bar). Both must
 // agree within 0.05% of the diagonal, the bar; this is what makes Table 1 trustworthy on
 // shapes with creases, thin parts and sheets. (Needles thinner than a cell are missing from
@@ -48,15 +49,17 @@ TEST_P(MeasurementOnRealMeshes, SphereMeshPathAgreesWithBruteForceAndDenseBounda
   sampling.samples = 150000;
   const ApproximationError measured = measure_error(input, sphere_mesh, sampling);
 
-  const TriangleMesh dense_boundary = boundary_mesh(sphere_mesh, 384).mesh;
-  const ApproximationError dense = measure_error(input, dense_boundary, ErrorSampling{150000, 0});
+  const BoundaryMesh dense_boundary = boundary_mesh(sphere_mesh, 384, true);
+  const TriangleMesh dense_outer = boundary_part(dense_boundary, false);
+  const ApproximationError dense = measure_error(input, dense_outer, ErrorSampling{150000, 0});
   const SphereMeshDistance primitives(sphere_mesh);
-  const TriangleMeshDistance to_dense_boundary(dense_boundary);
+  const TriangleMeshDistance to_dense_boundary(dense_boundary.mesh), to_dense_outer(dense_outer);
   auto brute_force_distance = [&](const Eigen::Vector3d& p) {
     double signed_distance = std::numeric_limits<double>::infinity();
     for (const SphereMeshPrimitive& primitive : primitives.primitives())
       signed_distance = std::min(signed_distance, distance_to_primitive(sphere_mesh, primitive, p).signed_distance);
-    return signed_distance >= 0.0 ? signed_distance : to_dense_boundary.closest(p).distance;
+    const bool in_void = dense_boundary.on_enclosed_void[to_dense_boundary.closest(p).triangle];
+    return signed_distance >= 0.0 && !in_void ? signed_distance : to_dense_outer.closest(p).distance;
   };
   const Vertices samples = sample_surface(input, 150000);
   double forward_mean = 0.0, forward_max = 0.0;

@@ -25,6 +25,10 @@ struct ApproximationError {
   double mean_input_to_approximation = 0.0;  // M12
   double mean_approximation_to_input = 0.0;  // M21
   double bounding_box_diagonal = 0.0;        // of the input, the unit of the paper's percentages
+  // Sphere-meshes only: the part of the union's boundary on enclosed voids (not measured above)
+  // as a fraction of its area, and the farthest of its boundary-mesh vertices from the input.
+  double enclosed_void_area_fraction = 0.0;
+  double max_enclosed_void_to_input = 0.0;
 };
 
 /// Input and approximation: triangle soups (validated; InputError if either has no area or
@@ -33,12 +37,15 @@ struct ApproximationError {
 ApproximationError measure_error(const TriangleMesh& input, const TriangleMesh& approximation,
                                  const ErrorSampling& sampling = {});
 
-/// The approximation's surface is the boundary of the union of its spheres, round cones and
-/// slabs. Input → approximation: the exact distance for input points outside the union; for
-/// points inside, the distance to the boundary mesh (boundary_mesh.h at
-/// sampling.boundary_resolution), whose vertices lie on the exact boundary. Approximation →
-/// input: samples of that boundary mesh moved onto the exact surface (not its vertices:
-/// arbitrary grid crossings, left to the refinement). InputError for an empty sphere-mesh.
+/// The approximation is the union of its spheres, round cones and slabs with its enclosed voids
+/// filled (a hollow shell of slabs counts as solid), and its surface the union's outer boundary:
+/// the boundary mesh (boundary_mesh.h at sampling.boundary_resolution, vertices on the exact
+/// boundary) without the triangles on enclosed voids. Input → approximation: the exact
+/// distance for input points outside the union and its voids; for points inside, the distance
+/// to the outer boundary mesh. Approximation → input: samples of the outer boundary mesh moved
+/// onto the exact surface (not its vertices: arbitrary grid crossings, left to the
+/// refinement). The voids' share and farthest point are reported apart. InputError for an
+/// empty sphere-mesh.
 ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& approximation,
                                  const ErrorSampling& sampling = {});
 

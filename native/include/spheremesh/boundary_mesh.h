@@ -8,6 +8,8 @@
 // most one grid cell, so no point of the mesh is farther than one cell diagonal from the
 // surface; on smooth parts the deviation is the chord sag, about cell² / (8 · radius). Features
 // thinner than a cell may be missed. Measured figures are in docs/measurement.md.
+#include <vector>
+
 #include "spheremesh/sphere_mesh.h"
 #include "spheremesh/sphere_mesh_distance.h"
 #include "spheremesh/triangle_mesh.h"
@@ -17,14 +19,26 @@ namespace spheremesh {
 struct BoundaryMesh {
   TriangleMesh mesh;       // closed, consistently oriented (normals outward), edge-manifold
   double cell_size = 0.0;  // grid spacing used, in the sphere-mesh's units
+  // Per triangle when asked for (else empty): true if it bounds an enclosed void, empty space
+  // of the union that no path from outside reaches through gaps a cell wide or more (the inner
+  // wall of a hollow shell of slabs); false on the outer boundary, the part a viewer can see.
+  // Walls of no thickness (slabs of radius-0 spheres) can join the two in `mesh`.
+  std::vector<bool> on_enclosed_void;
 };
 
 /// `resolution`: grid cells along the longest side of the union's bounding box, in [2, 2048]
 /// (the cell size is that side / resolution). Throws InputError for a resolution out of range.
 /// An empty sphere-mesh gives an empty mesh. Radius-0 primitives (zero volume) give nothing.
-BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution);
+/// `mark_enclosed_voids` fills `on_enclosed_void` by a flood fill of the exterior over the grid
+/// points (5 bytes per grid point, the distance evaluated near the surface only).
+BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution, bool mark_enclosed_voids = false);
 
 /// One-off form: validates the sphere-mesh (InputError as validate_sphere_mesh), then as above.
-BoundaryMesh boundary_mesh(const SphereMesh& sphere_mesh, int resolution);
+BoundaryMesh boundary_mesh(const SphereMesh& sphere_mesh, int resolution, bool mark_enclosed_voids = false);
+
+/// The triangles of `boundary` on enclosed voids (`on_enclosed_void` true) or on the outer
+/// boundary (false), with only the vertices they use. Throws InputError unless the voids were
+/// marked (boundary_mesh with mark_enclosed_voids).
+TriangleMesh boundary_part(const BoundaryMesh& boundary, bool on_enclosed_void);
 
 }  // namespace spheremesh
