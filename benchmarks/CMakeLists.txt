@@ -1,6 +1,7 @@
 # Benchmarks print figures; they are not tests. Run them from the build tree, e.g.
 #   build/benchmarks/decimation_benchmark ~/.cache/spheremesh/meshes
 find_package(meshoptimizer REQUIRED)
+find_package(OpenMP REQUIRED)  # the refit figure on one thread
 
 add_executable(decimation_benchmark decimation_benchmark.cpp)
 target_link_libraries(decimation_benchmark PRIVATE spheremesh_core meshoptimizer::meshoptimizer)
@@ -10,4 +11,4 @@ target_link_libraries(decimation_benchmark PRIVATE spheremesh_core meshoptimizer
 add_executable(skinning_benchmark skinning_benchmark.cpp)
 # CHOLMOD directly too, for --compare-solvers (found by native/CMakeLists.txt).
 target_include_directories(skinning_benchmark PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(skinning_benchmark PRIVATE spheremesh_core ${CHOLMOD_LIBRARY})
+target_link_libraries(skinning_benchmark PRIVATE spheremesh_core ${CHOLMOD_LIBRARY} OpenMP::OpenMP_CXX)

@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
     const double init_ms = best_of(repeat, [&] {
       const spheremesh::MeshAdjacency adjacency = spheremesh::mesh_adjacency(mesh);
       const Eigen::VectorXd importance = spheremesh::importance_kernel(mesh, adjacency, options.sigma);
-      const auto quadrics = spheremesh::vertex_quadrics(mesh, importance, options.point_pull);
-      const auto widths = spheremesh::vertex_widths(mesh);
+      const auto quadrics = spheremesh::vertex_quadrics(mesh, adjacency, importance, options.point_pull);
+      const auto widths = spheremesh::vertex_widths(mesh, adjacency);
     });
     size_t peak_bytes = 0;
     const double hierarchy_ms = best_of(repeat, [&] {

@@ -23,6 +23,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <omp.h>
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 
@@ -32,7 +34,6 @@
 #include "spheremesh/mesh_io.h"
 #include "spheremesh/mesh_preparation.h"
 #include "spheremesh/skinning_weights.h"
-#include "spheremesh/vertex_quadrics.h"
 
 namespace {
 
@@ -243,12 +244,11 @@ int main(int argc, char** argv) {
   print_figure(label, median_timing(2 * repeat + 1, [&] {
                  refitter.refit(refit_hierarchy_copy, refit_mesh.vertices);
                }), 20);
-  print_figure("  of which leaf quadrics (vertex_quadrics)", median_timing(2 * repeat + 1, [&] {
-                 vertex_quadrics(refit_mesh, refit_hierarchy_copy.importance,
-                                 refit_hierarchy_copy.options.point_pull);
+  // The same on one thread: what the split into subtrees gains on this machine.
+  omp_set_num_threads(1);
+  print_figure("  the same on one thread", median_timing(2 * repeat + 1, [&] {
+                 refitter.refit(refit_hierarchy_copy, refit_mesh.vertices);
                }), 0);
-  print_figure("  of which leaf widths (vertex_widths)", median_timing(2 * repeat + 1, [&] {
-                 vertex_widths(refit_mesh);
-               }), 0);
+  omp_set_num_threads(omp_get_num_procs());
   return 0;
 }

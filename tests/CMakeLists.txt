@@ -6,6 +6,8 @@ include(GoogleTest)
 file(GLOB SPHEREMESH_NATIVE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/native/*.cpp)
 add_executable(spheremesh_tests ${SPHEREMESH_NATIVE_TESTS})
 target_link_libraries(spheremesh_tests PRIVATE spheremesh_core GTest::gtest GTest::gtest_main)
+# The library's private kernels (native/src/leaf_kernels.h) are tested against their definitions.
+target_include_directories(spheremesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/native/src)
 target_compile_definitions(spheremesh_tests PRIVATE
   SPHEREMESH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SPHEREMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

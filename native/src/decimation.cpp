@@ -67,10 +67,9 @@ class Decimator {
     const int n = static_cast<int>(mesh.vertices.rows());
     const int max_nodes = 2 * n;
     leaf_count_ = n;
-    quadric_ = vertex_quadrics(mesh, importance, options.point_pull);
+    quadric_ = vertex_quadrics(mesh, adjacency, importance, options.point_pull);
     quadric_.resize(max_nodes);
-    WidthProjections projections;
-    vertex_widths(mesh, adjacency, width_, projections);
+    width_ = vertex_widths(mesh, adjacency);
     width_.resize(max_nodes);
     centre_.resize(max_nodes);
     radius_.assign(max_nodes, 0.0);

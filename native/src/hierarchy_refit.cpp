@@ -1,14 +1,21 @@
 #include "spheremesh/hierarchy_refit.h"
 
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "leaf_kernels.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_fit.h"
-#include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {
 namespace {
+
+// A subtree of at most this fraction of all nodes (and at least kMinSubtreeNodes) is one unit
+// of parallel work: enough units for both cores to stay busy, few enough nodes above them.
+constexpr int kSubtreesPerForest = 64;
+constexpr int kMinSubtreeNodes = 256;
 
 void check_refit_input(const CollapseHierarchy& hierarchy, const Vertices& vertices) {
   if (vertices.rows() != hierarchy.leaf_count) {
@@ -24,59 +31,195 @@ void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices) {
   HierarchyRefitter().refit(hierarchy, vertices);
 }
 
+HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hierarchy) {
+  const int leaf_count = hierarchy.leaf_count;
+  const int node_count = hierarchy.node_count();
+  auto child = [&](int node, int which) { return hierarchy.children[node - leaf_count][which]; };
+  std::vector<int> size(node_count, 1);  // nodes in the subtree
+  for (int w = leaf_count; w < node_count; ++w) size[w] = 1 + size[child(w, 0)] + size[child(w, 1)];
+  const int max_subtree = std::max(kMinSubtreeNodes, node_count / kSubtreesPerForest);
+
+  Plan plan;
+  plan.slot.assign(node_count, -1);
+  plan.subtree_offsets.push_back(0);
+  plan.post_order.reserve(node_count);
+  std::vector<int> subtree_roots;
+  std::vector<int> open;  // nodes still to classify, from the roots down
+  for (int node = 0; node < node_count; ++node)
+    if (hierarchy.parent[node] < 0) open.push_back(node);
+  while (!open.empty()) {
+    const int node = open.back();
+    open.pop_back();
+    if (size[node] <= max_subtree) {
+      subtree_roots.push_back(node);
+    } else {
+      plan.upper_nodes.push_back(node);
+      open.push_back(child(node, 0));
+      open.push_back(child(node, 1));
+    }
+  }
+  std::sort(plan.upper_nodes.begin(), plan.upper_nodes.end());  // ids grow with collapse order
+
+  // Post-order, larger child first: while the smaller one is evaluated, only the larger's
+  // result waits, so the evaluation stack grows by one only where a subtree at least halves.
+  std::vector<std::pair<int, bool>> to_visit;  // node, children already listed
+  for (const int root : subtree_roots) {
+    plan.slot[root] = plan.slot_count++;
+    to_visit.push_back({root, false});
+    int depth = 0;
+    while (!to_visit.empty()) {
+      const auto [node, expanded] = to_visit.back();
+      to_visit.pop_back();
+      if (node < leaf_count || expanded) {
+        plan.post_order.push_back(node);
+        depth += node < leaf_count ? 1 : -1;  // a merge takes two pending states, leaves one
+        plan.max_stack_depth = std::max(plan.max_stack_depth, depth);
+        continue;
+      }
+      int larger = child(node, 0), smaller = child(node, 1);
+      if (size[smaller] > size[larger]) std::swap(larger, smaller);
+      to_visit.push_back({node, true});
+      to_visit.push_back({smaller, false});
+      to_visit.push_back({larger, false});
+    }
+    plan.subtree_offsets.push_back(static_cast<int>(plan.post_order.size()));
+  }
+  for (const int node : plan.upper_nodes) plan.slot[node] = plan.slot_count++;
+
+  // Vertices in the order the traversal meets them; triangles in the order their first corner
+  // is met; each vertex's lists mapped, keeping their order.
+  const MeshAdjacency original = mesh_adjacency(hierarchy.mesh);
+  plan.renumbered.assign(leaf_count, -1);
+  plan.vertex_of.reserve(leaf_count);
+  for (const int node : plan.post_order) {
+    if (node >= leaf_count) continue;
+    plan.renumbered[node] = static_cast<int>(plan.vertex_of.size());
+    plan.vertex_of.push_back(node);
+  }
+  const Triangles& triangles = hierarchy.mesh.triangles;
+  std::vector<int> triangle_renumbered(triangles.rows(), -1);
+  plan.triangles.resize(triangles.rows(), 3);
+  int triangle_count = 0;
+  for (const int vertex : plan.vertex_of) {
+    for (int k = original.triangle_offsets[vertex]; k < original.triangle_offsets[vertex + 1]; ++k) {
+      const int t = original.vertex_triangles[k];
+      if (triangle_renumbered[t] >= 0) continue;
+      triangle_renumbered[t] = triangle_count;
+      for (int c = 0; c < 3; ++c) plan.triangles(triangle_count, c) = plan.renumbered[triangles(t, c)];
+      ++triangle_count;
+    }
+  }
+  MeshAdjacency& adjacency = plan.adjacency;
+  adjacency.neighbour_offsets.assign(1, 0);
+  adjacency.triangle_offsets.assign(1, 0);
+  for (const int vertex : plan.vertex_of) {
+    for (int k = original.neighbour_offsets[vertex]; k < original.neighbour_offsets[vertex + 1]; ++k)
+      adjacency.neighbours.push_back(plan.renumbered[original.neighbours[k]]);
+    for (int k = original.triangle_offsets[vertex]; k < original.triangle_offsets[vertex + 1]; ++k) {
+      const int corner = original.vertex_corners[k];
+      adjacency.vertex_corners.push_back(3 * triangle_renumbered[corner / 3] + corner % 3);
+    }
+    adjacency.neighbour_offsets.push_back(static_cast<int>(adjacency.neighbours.size()));
+    adjacency.triangle_offsets.push_back(static_cast<int>(adjacency.vertex_corners.size()));
+  }
+  return plan;
+}
+
 void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vertices) {
   check_refit_input(hierarchy, vertices);
   const Normalization& normalization = hierarchy.normalization;
   const int leaf_count = hierarchy.leaf_count;
-
-  // 1. The mesh in the units the hierarchy was built in (the stored similarity, not a new one,
-  //    so that quadrics and radius bounds are comparable with the recorded ones).
-  TriangleMesh& normalised = normalised_;
-  normalised.vertices.resize(vertices.rows(), 3);
-  normalised.vertices = (vertices.rowwise() - normalization.centre.transpose()) / normalization.scale;
-  if (normalised.triangles.rows() != hierarchy.mesh.triangles.rows() ||
-      normalised.triangles != hierarchy.mesh.triangles) {
-    normalised.triangles = hierarchy.mesh.triangles;
-    adjacency_ = mesh_adjacency(normalised);
+  if (triangles_.rows() != hierarchy.mesh.triangles.rows() || triangles_ != hierarchy.mesh.triangles ||
+      children_ != hierarchy.children) {
+    plan_ = make_plan(hierarchy);
+    triangles_ = hierarchy.mesh.triangles;
+    children_ = hierarchy.children;
+    renumbered_.triangles = plan_.triangles;
+    pending_states_.resize(plan_.slot_count);
   }
 
-  // 2. Leaf ingredients from the new positions.
-  std::vector<SphereQuadric>& quadrics = quadrics_;
-  std::vector<WidthIntervals>& widths = widths_;
-  vertex_quadrics(normalised, hierarchy.importance, hierarchy.options.point_pull, quadrics);
-  vertex_widths(normalised, adjacency_, widths, projections_);
+  // 1. The renumbered mesh in the units the hierarchy was built in (the stored similarity, not
+  //    a new one, so that quadrics and radius bounds are comparable with the recorded ones),
+  //    its importance (stored, not re-estimated), planes and width projections.
+  Vertices& positions = renumbered_.vertices;
+  positions.resize(leaf_count, 3);
+  importance_.resize(leaf_count);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < leaf_count; ++i) {
+    const int vertex = plan_.vertex_of[i];
+    positions.row(i) = (vertices.row(vertex) - normalization.centre.transpose()) / normalization.scale;
+    importance_[i] = hierarchy.importance[vertex];
+  }
+  triangle_planes(renumbered_, importance_, planes_);
+  width_projections(positions, projections_);
 
-  // 3. Internal nodes in collapse order. Every node is consumed once, by its parent, so the
-  //    parent's quadric and intervals overwrite its first child's slot: the leaf buffers are
-  //    the whole workspace and nothing is allocated in the loop. Centres are kept normalised
-  //    in node_spheres while the loop runs and mapped back to input units at the end.
+  // 2. Every node from its children, subtree by subtree in parallel, then the nodes above.
+  //    A leaf's state comes from the decimation's own kernels and a merge is the decimation's
+  //    Q_u + Q_v, merged intervals and fit, so the undeformed mesh gives its spheres bit for
+  //    bit. Spheres go out in input units by the decimation's arithmetic.
+  const LeafKernels& kernels = leaf_kernels();
+  const LeafMeshView mesh = {positions.data(),
+                             plan_.triangles.data(),
+                             plan_.adjacency.neighbour_offsets.data(),
+                             plan_.adjacency.neighbours.data(),
+                             plan_.adjacency.triangle_offsets.data(),
+                             plan_.adjacency.vertex_corners.data()};
+  const double point_pull = hierarchy.options.point_pull;
   Spheres& spheres = hierarchy.node_spheres;
   spheres.resize(hierarchy.node_count(), 4);
-  spheres.topLeftCorner(leaf_count, 3) = normalised.vertices;
-  spheres.topRightCorner(leaf_count, 1).setZero();
-  std::vector<int>& slot = slot_;
-  slot.resize(hierarchy.node_count());
-  for (int i = 0; i < leaf_count; ++i) slot[i] = i;
-  for (int k = 0; k < hierarchy.collapse_count(); ++k) {
-    const int u = hierarchy.children[k][0];
-    const int v = hierarchy.children[k][1];
-    const int w = leaf_count + k;
-    const int slot_u = slot[u];
-    quadrics[slot_u] += quadrics[slot[v]];
-    widths[slot_u].merge(widths[slot[v]]);
-    slot[w] = slot_u;
-    const Eigen::Vector3d centre_u = spheres.row(u).head<3>().transpose();
-    const Eigen::Vector3d centre_v = spheres.row(v).head<3>().transpose();
-    const SphereFit fit = fit_sphere(quadrics[slot_u], kRadiusBoundFactor * widths[slot_u].width(),
-                                     centre_u, centre_v);
-    spheres.row(w) = fit.sphere.transpose();
-  }
+  auto write_sphere = [&](int node, const Eigen::Vector3d& centre, double radius) {
+    const Eigen::Vector3d c = centre * normalization.scale + normalization.centre;
+    spheres.row(node) << c.x(), c.y(), c.z(), radius * normalization.scale;
+  };
+  auto leaf_state = [&](int vertex, NodeState& state) {
+    const int i = plan_.renumbered[vertex];
+    kernels.cell_quadric(mesh, &planes_[0].normal[0], point_pull, i, state.quadric.a);
+    kernels.cell_intervals(mesh, projections_[0].data(), i, state.widths.low.data(),
+                           state.widths.high.data());
+    state.centre = positions.row(i).transpose();
+    state.node = vertex;
+    write_sphere(vertex, state.centre, 0.0);
+  };
+  // Merges `second` into `first` (whichever child each is) as node w.
+  auto merge_into = [&](int w, NodeState& first, const NodeState& second) {
+    const std::array<int, 2>& pair = hierarchy.children[w - leaf_count];
+    const bool first_is_u = first.node == pair[0];
+    const Eigen::Vector3d centre_u = first_is_u ? first.centre : second.centre;
+    const Eigen::Vector3d centre_v = first_is_u ? second.centre : first.centre;
+    first.quadric += second.quadric;  // a sum of two: the same bits in either order
+    first.widths.merge(second.widths);
+    const SphereFit fit =
+        fit_sphere(first.quadric, kRadiusBoundFactor * first.widths.width(), centre_u, centre_v);
+    first.centre = fit.sphere.head<3>();
+    first.node = w;
+    write_sphere(w, first.centre, fit.sphere[3]);
+  };
 
-  // 4. Back to input units, every node (leaves too) by the same arithmetic as the decimation,
-  //    so that refitting the undeformed mesh reproduces its spheres bit for bit.
-  spheres.leftCols<3>() =
-      (spheres.leftCols<3>() * normalization.scale).rowwise() + normalization.centre.transpose();
-  spheres.col(3) *= normalization.scale;
+  const int subtree_count = static_cast<int>(plan_.subtree_offsets.size()) - 1;
+#pragma omp parallel
+  {
+    std::vector<NodeState> stack(plan_.max_stack_depth);
+#pragma omp for schedule(dynamic, 1)
+    for (int s = 0; s < subtree_count; ++s) {
+      int depth = 0;
+      for (int k = plan_.subtree_offsets[s]; k < plan_.subtree_offsets[s + 1]; ++k) {
+        const int node = plan_.post_order[k];
+        if (node < leaf_count) {
+          leaf_state(node, stack[depth++]);
+        } else {
+          --depth;
+          merge_into(node, stack[depth - 1], stack[depth]);
+        }
+      }
+      pending_states_[plan_.slot[plan_.post_order[plan_.subtree_offsets[s + 1] - 1]]] = stack[0];
+    }
+  }
+  for (const int w : plan_.upper_nodes) {
+    const std::array<int, 2>& pair = hierarchy.children[w - leaf_count];
+    NodeState& state = pending_states_[plan_.slot[w]];
+    state = pending_states_[plan_.slot[pair[0]]];
+    merge_into(w, state, pending_states_[plan_.slot[pair[1]]]);
+  }
   hierarchy.mesh.vertices = vertices;
 }
 

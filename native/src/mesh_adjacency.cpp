@@ -21,9 +21,15 @@ MeshAdjacency mesh_adjacency(const TriangleMesh& mesh) {
     for (int k = 0; k < 3; ++k) ++adjacency.triangle_offsets[mesh.triangles(t, k) + 1];
   for (int i = 0; i < n; ++i) adjacency.triangle_offsets[i + 1] += adjacency.triangle_offsets[i];
   adjacency.vertex_triangles.resize(adjacency.triangle_offsets[n]);
+  adjacency.vertex_corners.resize(adjacency.triangle_offsets[n]);
   std::vector<int> fill(adjacency.triangle_offsets.begin(), adjacency.triangle_offsets.end() - 1);
-  for (int t = 0; t < m; ++t)
-    for (int k = 0; k < 3; ++k) adjacency.vertex_triangles[fill[mesh.triangles(t, k)]++] = t;
+  for (int t = 0; t < m; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int slot = fill[mesh.triangles(t, k)]++;
+      adjacency.vertex_triangles[slot] = t;
+      adjacency.vertex_corners[slot] = 3 * t + k;
+    }
+  }
 
   // Each triangle side seen from both ends: every vertex collects its sides' other ends, with
   // repeats (one per triangle on that edge), then sorts its own short list.

@@ -4,19 +4,6 @@
 
 namespace spheremesh {
 
-SphereQuadric SphereQuadric::from_plane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
-                                        double weight) {
-  const Eigen::Vector4d nb(normal.x(), normal.y(), normal.z(), 1.0);
-  const double np = normal.dot(point);
-  SphereQuadric q;
-  int k = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i; j < 4; ++j) q.a[k++] = 2.0 * weight * nb[i] * nb[j];
-  for (int i = 0; i < 4; ++i) q.b[i] = 2.0 * weight * np * nb[i];
-  q.c = weight * np * np;
-  return q;
-}
-
 SphereQuadric SphereQuadric::from_point(const Eigen::Vector3d& point, double weight) {
   // weight * |q - p|^2 = 1/2 q^T (2 weight I) q - (2 weight p)^T q + weight |p|^2.
   SphereQuadric q;

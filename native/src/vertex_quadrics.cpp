@@ -1,10 +1,13 @@
 #include "spheremesh/vertex_quadrics.h"
 
-#include "spheremesh/mesh_adjacency.h"
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
+#include <cstdint>
+
+#include "leaf_kernels.h"
+#include "spheremesh/mesh_adjacency.h"
 
 namespace spheremesh {
 namespace {
@@ -57,93 +60,105 @@ Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency&
   return (Eigen::VectorXd::Ones(n) + sigma * bbd * bbd * curvature_energy(mesh, adjacency)).eval();
 }
 
-std::vector<SphereQuadric> vertex_quadrics(const TriangleMesh& mesh,
+const double* width_direction_table() { return width_directions()[0].data(); }
+
+const LeafKernels& leaf_kernels() {
+  static const LeafKernels& kernels = [&]() -> const LeafKernels& {
+#if defined(__x86_64__) || defined(__i386__)
+    if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) return avx2_kernel::leaf_kernels;
+#endif
+    return baseline_kernel::leaf_kernels;
+  }();
+  return kernels;
+}
+
+namespace {
+
+LeafMeshView view_of(const TriangleMesh& mesh, const MeshAdjacency& adjacency) {
+  return {mesh.vertices.data(),
+          mesh.triangles.data(),
+          adjacency.neighbour_offsets.data(),
+          adjacency.neighbours.data(),
+          adjacency.triangle_offsets.data(),
+          adjacency.vertex_corners.data()};
+}
+
+}  // namespace
+
+void triangle_planes(const TriangleMesh& mesh, const Eigen::VectorXd& importance,
+                     std::vector<TrianglePlane>& planes) {
+  const int m = static_cast<int>(mesh.triangles.rows());
+  planes.resize(m);
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < m; ++t) {
+    const Eigen::Vector3d x0 = corner(mesh, t, 0), x1 = corner(mesh, t, 1), x2 = corner(mesh, t, 2);
+    const Eigen::Vector3d cross = (x1 - x0).cross(x2 - x0);
+    TrianglePlane& plane = planes[t];
+    plane = TrianglePlane{};
+    const double double_area = cross.norm();
+    if (!(double_area > 0.0)) continue;  // also every triangle with a repeated corner
+    const Eigen::Vector3d normal = cross / double_area;
+    for (int c = 0; c < 3; ++c) plane.normal[c] = normal[c];
+    plane.offset = normal.dot((x0 + x1 + x2) / 3.0);
+    for (int k = 0; k < 3; ++k) {
+      const double own = importance[mesh.triangles(t, k)];
+      const double others = importance[mesh.triangles(t, (k + 1) % 3)] + importance[mesh.triangles(t, (k + 2) % 3)];
+      // Exact integral over the cell of an importance linear over t (SPEC §3).
+      plane.corner_weight[k] = double_area / 6.0 * (11.0 / 18.0 * own + 7.0 / 36.0 * others);
+    }
+  }
+}
+
+SphereQuadric vertex_quadric(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                             const std::vector<TrianglePlane>& planes, double point_pull, int i) {
+  static_assert(sizeof(TrianglePlane) == kPlaneDoubles * sizeof(double));
+  static_assert(sizeof(SphereQuadric) == 15 * sizeof(double));
+  SphereQuadric q;
+  leaf_kernels().cell_quadric(view_of(mesh, adjacency), &planes[0].normal[0], point_pull, i, q.a);
+  return q;
+}
+
+std::vector<SphereQuadric> vertex_quadrics(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                                            const Eigen::VectorXd& importance, double point_pull) {
-  std::vector<SphereQuadric> quadrics;
-  vertex_quadrics(mesh, importance, point_pull, quadrics);
+  std::vector<TrianglePlane> planes;
+  triangle_planes(mesh, importance, planes);
+  const int n = static_cast<int>(mesh.vertices.rows());
+  std::vector<SphereQuadric> quadrics(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) quadrics[i] = vertex_quadric(mesh, adjacency, planes, point_pull, i);
   return quadrics;
 }
 
-void vertex_quadrics(const TriangleMesh& mesh, const Eigen::VectorXd& importance,
-                     double point_pull, std::vector<SphereQuadric>& quadrics) {
-  const Eigen::Index n = mesh.vertices.rows();
-  quadrics.assign(n, SphereQuadric{});
-  Eigen::VectorXd cell_weight = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const Eigen::Vector3d x0 = corner(mesh, t, 0), x1 = corner(mesh, t, 1), x2 = corner(mesh, t, 2);
-    const Eigen::Vector3d cross = (x1 - x0).cross(x2 - x0);
-    const double double_area = cross.norm();
-    if (!(double_area > 0.0)) continue;
-    const SphereQuadric plane =
-        SphereQuadric::from_plane((x0 + x1 + x2) / 3.0, cross / double_area, 1.0);
-    const double third_area = double_area / 6.0;
-    for (int k = 0; k < 3; ++k) {
-      const int i = mesh.triangles(t, k);
-      const int j = mesh.triangles(t, (k + 1) % 3), l = mesh.triangles(t, (k + 2) % 3);
-      // Exact integral over cell_i ∩ t of an importance linear over t (SPEC §3).
-      const double w =
-          third_area * (11.0 / 18.0 * importance[i] + 7.0 / 36.0 * (importance[j] + importance[l]));
-      SphereQuadric& q = quadrics[i];
-      for (int m = 0; m < 10; ++m) q.a[m] += w * plane.a[m];
-      for (int m = 0; m < 4; ++m) q.b[m] += w * plane.b[m];
-      q.c += w * plane.c;
-      cell_weight[i] += w;
-    }
-  }
-  if (point_pull > 0.0) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      quadrics[i] += SphereQuadric::from_point(mesh.vertices.row(i).transpose(),
-                                               point_pull * cell_weight[i]);
-    }
+void width_projections(const Vertices& vertices, WidthProjections& projections) {
+  const int n = static_cast<int>(vertices.rows());
+  projections.resize(n);
+  const auto kernel = leaf_kernels().projections;
+#pragma omp parallel
+  {
+    // Contiguous ranges, one per thread.
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const int begin = static_cast<int>(int64_t(n) * thread / threads);
+    const int end = static_cast<int>(int64_t(n) * (thread + 1) / threads);
+    kernel(vertices.data(), begin, end, projections.empty() ? nullptr : projections[0].data());
   }
 }
 
-std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh) {
-  std::vector<WidthIntervals> widths;
+WidthIntervals vertex_width(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                            const WidthProjections& projections, int i) {
+  WidthIntervals w;
+  leaf_kernels().cell_intervals(view_of(mesh, adjacency), projections[0].data(), i, w.low.data(),
+                                w.high.data());
+  return w;
+}
+
+std::vector<WidthIntervals> vertex_widths(const TriangleMesh& mesh, const MeshAdjacency& adjacency) {
   WidthProjections projections;
-  vertex_widths(mesh, mesh_adjacency(mesh), widths, projections);
-  return widths;
-}
-
-void vertex_widths(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
-                   std::vector<WidthIntervals>& widths, WidthProjections& projection) {
-  using Projection = WidthProjections::value_type;
-  const auto& directions = width_directions();
+  width_projections(mesh.vertices, projections);
   const int n = static_cast<int>(mesh.vertices.rows());
-  projection.resize(n);
-  widths.resize(n);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d x = mesh.vertices.row(i).transpose();
-    for (int d = 0; d < kWidthDirectionCount; ++d) projection[i][d] = static_cast<float>(x.dot(directions[d]));
-  }
-  // Projection is linear: the cell corners' projections are averages of the vertices' ones.
-  // Vertex i's cell in a triangle has corners i, the midpoints of its two sides at i and the
-  // centroid. Gathered per vertex (so both cores can work without sharing a vertex), with
-  // each average summed in a fixed order so that the result does not depend on the thread.
+  std::vector<WidthIntervals> widths(n);
 #pragma omp parallel for schedule(dynamic, 1024)
-  for (int i = 0; i < n; ++i) {
-    WidthIntervals w = WidthIntervals::empty();
-    const Projection& own = projection[i];
-    w.include(own);
-    for (int k = adjacency.triangle_offsets[i]; k < adjacency.triangle_offsets[i + 1]; ++k) {
-      const int t = adjacency.vertex_triangles[k];
-      const int c0 = mesh.triangles(t, 0), c1 = mesh.triangles(t, 1), c2 = mesh.triangles(t, 2);
-      const int corner = c0 == i ? 0 : (c1 == i ? 1 : 2);
-      const Projection& next = projection[corner == 0 ? c1 : (corner == 1 ? c2 : c0)];
-      const Projection& previous = projection[corner == 0 ? c2 : (corner == 1 ? c0 : c1)];
-      const Projection &a = projection[c0], &b = projection[c1], &c = projection[c2];
-#pragma omp simd
-      for (int d = 0; d < kWidthDirectionCount; ++d) {
-        const float to_next = 0.5f * (own[d] + next[d]);
-        const float to_previous = 0.5f * (own[d] + previous[d]);
-        const float centroid = (a[d] + b[d] + c[d]) * (1.0f / 3.0f);
-        w.low[d] = lesser(w.low[d], lesser(lesser(to_next, to_previous), centroid));
-        w.high[d] = greater(w.high[d], greater(greater(to_next, to_previous), centroid));
-      }
-    }
-    widths[i] = w;
-  }
+  for (int i = 0; i < n; ++i) widths[i] = vertex_width(mesh, adjacency, projections, i);
+  return widths;
 }
 
 }  // namespace spheremesh

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "spheremesh/collapse_hierarchy.h"
+#include "spheremesh/directional_width.h"
 #include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_quadric.h"
 #include "spheremesh/triangle_mesh.h"
@@ -14,7 +15,7 @@ namespace spheremesh {
 /// Moves `hierarchy` onto `vertices` (#V x 3, input units, #V = hierarchy.leaf_count, same
 /// order and connectivity as hierarchy.mesh) and recomputes every node sphere:
 ///   leaves: the vertex, radius 0;
-///   collapse k (in order) of u, v into w: Q_w = Q_u + Q_v, widths merged,
+///   collapse k of u, v into w: Q_w = Q_u + Q_v, widths merged,
 ///   s_w = fit_sphere(Q_w, 0.75 * width_w, centre_u, centre_v).
 /// Leaf quadrics and widths come from the new positions mapped by the hierarchy's stored
 /// Normalization, with its stored importance and options (neither is re-estimated, so the
@@ -24,22 +25,53 @@ namespace spheremesh {
 /// count or a non-finite coordinate.
 void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices);
 
-/// refit_hierarchy for repeated use (an interactive session): keeps its workspace between
-/// calls, so that refits after the first allocate nothing. A hierarchy's buffers are several
-/// bytes per vertex times the 33 width directions; fresh pages for them cost more than the
-/// arithmetic on some machines.
+/// refit_hierarchy for repeated use (an interactive session): keeps what depends only on the
+/// hierarchy's connectivity (traversal plan, renumbered mesh) and its buffers between calls, so that
+/// refits after the first allocate almost nothing.
 class HierarchyRefitter {
  public:
   /// As refit_hierarchy(hierarchy, vertices).
   void refit(CollapseHierarchy& hierarchy, const Vertices& vertices);
 
  private:
-  TriangleMesh normalised_;
-  std::vector<SphereQuadric> quadrics_;
-  std::vector<WidthIntervals> widths_;
+  // The traversal: the forest cut into subtrees small enough to share between threads, each
+  // listed in post-order with its larger child first (so a subtree of n leaves needs a stack
+  // of at most log2(n) + 1 pending nodes), and the few nodes above them. The leaves are
+  // renumbered in the order the traversal meets them, and the mesh with them, so that a
+  // subtree reads its vertices, triangles and their neighbours from nearby memory.
+  struct Plan {
+    std::vector<int> post_order;    // the subtrees' nodes (original ids), subtree after subtree
+    std::vector<int> subtree_offsets;  // subtree s: post_order[offsets[s] .. offsets[s + 1])
+    std::vector<int> upper_nodes;   // nodes above the subtrees, children before parents
+    std::vector<int> slot;          // per node: its pending state among subtree roots and
+                                    // upper nodes (the subtree's last node is its root), else -1
+    int slot_count = 0;
+    int max_stack_depth = 0;        // of any subtree's post-order evaluation
+    std::vector<int> vertex_of;     // renumbered vertex -> hierarchy vertex
+    std::vector<int> renumbered;    // hierarchy vertex -> renumbered vertex
+    Triangles triangles;            // in renumbered vertices, corners in their original order
+    // Of the renumbered mesh (offsets, neighbours, vertex_corners); each vertex's triangles
+    // listed in their original order (the order the decimation sums them in).
+    MeshAdjacency adjacency;
+  };
+  static Plan make_plan(const CollapseHierarchy& hierarchy);
+  // What a node hands to its parent (centre in normalised units).
+  struct NodeState {
+    SphereQuadric quadric;
+    WidthIntervals widths;
+    Eigen::Vector3d centre;
+    int node;
+  };
+
+  // Connectivity the cached parts were built for.
+  std::vector<std::array<int, 2>> children_;
+  Triangles triangles_;
+  Plan plan_;
+  TriangleMesh renumbered_;  // normalised positions, plan_.triangles
+  Eigen::VectorXd importance_;  // renumbered
+  std::vector<TrianglePlane> planes_;
   WidthProjections projections_;
-  MeshAdjacency adjacency_;  // of the hierarchy's connectivity, built on the first refit
-  std::vector<int> slot_;
+  std::vector<NodeState> pending_states_;  // per plan slot
 };
 
 }  // namespace spheremesh

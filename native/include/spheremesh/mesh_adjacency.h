@@ -16,6 +16,8 @@ struct MeshAdjacency {
   // Triangles around vertex i: vertex_triangles[triangle_offsets[i] .. triangle_offsets[i + 1]).
   std::vector<int> triangle_offsets;  // #V + 1
   std::vector<int> vertex_triangles;
+  // The same entries as 3 t + k, k the corner of triangle t that vertex i is.
+  std::vector<int> vertex_corners;
 
   /// True when an edge at vertex i belongs to a single triangle.
   bool on_boundary(int i) const;

@@ -15,7 +15,20 @@ struct SphereQuadric {
 
   /// weight * (squared distance of a sphere to the plane through `point` with unit `normal`).
   static SphereQuadric from_plane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
-                                  double weight);
+                                  double weight) {
+    return from_plane(normal, normal.dot(point), weight);
+  }
+  /// The same for the plane {x : normal . x = offset}.
+  static SphereQuadric from_plane(const Eigen::Vector3d& normal, double offset, double weight) {
+    const double nb[4] = {normal.x(), normal.y(), normal.z(), 1.0};
+    SphereQuadric q;
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i; j < 4; ++j) q.a[k++] = 2.0 * weight * nb[i] * nb[j];
+    for (int i = 0; i < 4; ++i) q.b[i] = 2.0 * weight * offset * nb[i];
+    q.c = weight * offset * offset;
+    return q;
+  }
   /// weight * |q - point|^2: a pull of the centre toward a point (radius left free).
   static SphereQuadric from_point(const Eigen::Vector3d& point, double weight);
 

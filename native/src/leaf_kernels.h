@@ -1,0 +1,50 @@
+#pragma once
+// The per-vertex ingredients of the metric (vertex_quadrics.h) as kernels behind plain
+// pointers, so that the same source (leaf_kernels.inl) is compiled twice: for the baseline
+// x86-64 target and for AVX2, where the 33 width lanes fit in registers. Both are built
+// without FMA contraction, so the two give the same bits and the decimation and a refit agree
+// whichever one runs. Private to the library.
+
+namespace spheremesh {
+
+/// A triangle mesh and its vertex adjacency (MeshAdjacency's arrays), read-only.
+struct LeafMeshView {
+  const double* vertices;  // #V x 3, row-major
+  const int* triangles;    // #F x 3, row-major
+  const int* neighbour_offsets;
+  const int* neighbours;
+  const int* triangle_offsets;
+  const int* vertex_corners;  // MeshAdjacency::vertex_corners: 3 t + k
+};
+
+/// Per triangle (TrianglePlane's layout): n0 n1 n2 1, offset n . centroid, 3 corner weights.
+constexpr int kPlaneDoubles = 8;
+
+struct LeafKernels {
+  /// Projections of vertices [begin, end) on the 33 width directions into `projections`
+  /// (33 floats per vertex).
+  void (*projections)(const double* vertices, int begin, int end, float* projections);
+  /// Width intervals (33 lows, 33 highs) of vertex i's barycentric cell.
+  void (*cell_intervals)(const LeafMeshView& mesh, const float* projections, int i, float* low,
+                         float* high);
+  /// The SQEM of vertex i's cell: 15 doubles in SphereQuadric's order (a, b, c).
+  void (*cell_quadric)(const LeafMeshView& mesh, const double* planes, double point_pull, int i,
+                       double* quadric);
+};
+
+namespace baseline_kernel {
+extern const LeafKernels leaf_kernels;
+}
+namespace avx2_kernel {
+/// Usable only when avx2_leaf_kernels_built (the compiler could target AVX2).
+extern const LeafKernels leaf_kernels;
+extern const bool leaf_kernels_built;
+}
+
+/// The 33 width directions (directional_width.h), 3 doubles each.
+const double* width_direction_table();
+
+/// AVX2 when both the build and the processor have it, else the baseline.
+const LeafKernels& leaf_kernels();
+
+}  // namespace spheremesh

@@ -1,0 +1,8 @@
+// The leaf kernels for the baseline target (see leaf_kernels.h).
+#include <Eigen/Core>
+
+#include "leaf_kernels.h"
+
+namespace spheremesh::baseline_kernel {
+#include "leaf_kernels.inl"
+}  // namespace spheremesh::baseline_kernel

@@ -1,0 +1,131 @@
+// The per-vertex kernels behind vertex_quadrics.h (native/src/leaf_kernels.h): each against its
+// definition, and the AVX2 build against the baseline one, bit for bit (the decimation and a
+// refit must agree whichever runs).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "leaf_kernels.h"
+#include "mesh_fixtures.h"
+#include "spheremesh/mesh_adjacency.h"
+#include "spheremesh/vertex_quadrics.h"
+
+using namespace spheremesh;
+
+namespace {
+
+// A capsule with every vertex jittered, and curvature importance: no symmetry to hide behind.
+struct Fixture {
+  TriangleMesh mesh;
+  MeshAdjacency adjacency;
+  Eigen::VectorXd importance;
+  Fixture() {
+    mesh = fixtures::capsule(3.0, 0.5, 24, 12, 6);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+    for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
+      for (int c = 0; c < 3; ++c) mesh.vertices(i, c) += jitter(random);
+    adjacency = mesh_adjacency(mesh);
+    importance = importance_kernel(mesh, adjacency, 1.0);
+  }
+};
+
+}  // namespace
+
+// The cell of vertex i: the vertex, its edges' midpoints, its triangles' centroids.
+TEST(LeafKernels, CellIntervalsAreThoseOfTheCellCorners) {
+  const Fixture f;
+  WidthProjections projections;
+  width_projections(f.mesh.vertices, projections);
+  const auto& directions = width_directions();
+  for (int i = 0; i < f.mesh.vertices.rows(); ++i) {
+    std::vector<Eigen::Vector3d> corners = {f.mesh.vertices.row(i).transpose()};
+    for (int k = f.adjacency.triangle_offsets[i]; k < f.adjacency.triangle_offsets[i + 1]; ++k) {
+      const int t = f.adjacency.vertex_triangles[k];
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::Vector3d x = f.mesh.vertices.row(f.mesh.triangles(t, c)).transpose();
+        centroid += x / 3.0;
+        if (f.mesh.triangles(t, c) != i) corners.push_back(0.5 * (corners[0] + x));
+      }
+      corners.push_back(centroid);
+    }
+    const WidthIntervals w = vertex_width(f.mesh, f.adjacency, projections, i);
+    for (int d = 0; d < kWidthDirectionCount; ++d) {
+      double low = 1e300, high = -1e300;
+      for (const Eigen::Vector3d& x : corners) {
+        low = std::min(low, x.dot(directions[d]));
+        high = std::max(high, x.dot(directions[d]));
+      }
+      ASSERT_NEAR(w.low[d], low, 1e-6) << i << " " << d;
+      ASSERT_NEAR(w.high[d], high, 1e-6) << i << " " << d;
+    }
+  }
+}
+
+// Q_i = sum over its triangles of w_{i,t} Q_t (SphereQuadric::from_plane), plus the point pull,
+// summed in triangle order: the same bits as that sum written out.
+TEST(LeafKernels, CellQuadricIsTheWeightedSumOfItsPlanes) {
+  const Fixture f;
+  const double point_pull = 1e-2;
+  std::vector<TrianglePlane> planes;
+  triangle_planes(f.mesh, f.importance, planes);
+  for (int i = 0; i < f.mesh.vertices.rows(); ++i) {
+    SphereQuadric expected;
+    double cell_weight = 0.0;
+    for (int k = f.adjacency.triangle_offsets[i]; k < f.adjacency.triangle_offsets[i + 1]; ++k) {
+      const int t = f.adjacency.vertex_triangles[k];
+      Eigen::Vector3d x[3];
+      int at = 0;
+      for (int c = 0; c < 3; ++c) {
+        x[c] = f.mesh.vertices.row(f.mesh.triangles(t, c)).transpose();
+        if (f.mesh.triangles(t, c) == i) at = c;
+      }
+      const Eigen::Vector3d cross = (x[1] - x[0]).cross(x[2] - x[0]);
+      const double double_area = cross.norm();
+      const double w = double_area / 6.0 *
+                       (11.0 / 18.0 * f.importance[i] +
+                        7.0 / 36.0 * (f.importance[f.mesh.triangles(t, (at + 1) % 3)] +
+                                      f.importance[f.mesh.triangles(t, (at + 2) % 3)]));
+      const SphereQuadric plane =
+          SphereQuadric::from_plane((x[0] + x[1] + x[2]) / 3.0, cross / double_area, 1.0);
+      for (int m = 0; m < 10; ++m) expected.a[m] += w * plane.a[m];
+      for (int m = 0; m < 4; ++m) expected.b[m] += w * plane.b[m];
+      expected.c += w * plane.c;
+      cell_weight += w;
+    }
+    expected += SphereQuadric::from_point(f.mesh.vertices.row(i).transpose(), point_pull * cell_weight);
+    const SphereQuadric q = vertex_quadric(f.mesh, f.adjacency, planes, point_pull, i);
+    ASSERT_EQ(std::memcmp(&q, &expected, sizeof q), 0) << i;
+  }
+}
+
+TEST(LeafKernels, Avx2BuildGivesTheBaselineBits) {
+  if (!avx2_kernel::leaf_kernels_built || !__builtin_cpu_supports("avx2"))
+    GTEST_SKIP() << "no AVX2 build or processor";
+  const Fixture f;
+  const int n = static_cast<int>(f.mesh.vertices.rows());
+  std::vector<TrianglePlane> planes;
+  triangle_planes(f.mesh, f.importance, planes);
+  const LeafMeshView mesh = {f.mesh.vertices.data(), f.mesh.triangles.data(),
+                             f.adjacency.neighbour_offsets.data(), f.adjacency.neighbours.data(),
+                             f.adjacency.triangle_offsets.data(), f.adjacency.vertex_corners.data()};
+  const LeafKernels& base = baseline_kernel::leaf_kernels;
+  const LeafKernels& avx2 = avx2_kernel::leaf_kernels;
+  std::vector<float> p_base(33 * n), p_avx2(33 * n);
+  base.projections(f.mesh.vertices.data(), 0, n, p_base.data());
+  avx2.projections(f.mesh.vertices.data(), 0, n, p_avx2.data());
+  ASSERT_EQ(std::memcmp(p_base.data(), p_avx2.data(), p_base.size() * sizeof(float)), 0);
+  for (int i = 0; i < n; ++i) {
+    float low[2][33], high[2][33];
+    base.cell_intervals(mesh, p_base.data(), i, low[0], high[0]);
+    avx2.cell_intervals(mesh, p_base.data(), i, low[1], high[1]);
+    ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
+    ASSERT_EQ(std::memcmp(high[0], high[1], sizeof high[0]), 0) << i;
+    double q[2][15];
+    base.cell_quadric(mesh, &planes[0].normal[0], 1e-2, i, q[0]);
+    avx2.cell_quadric(mesh, &planes[0].normal[0], 1e-2, i, q[1]);
+    ASSERT_EQ(std::memcmp(q[0], q[1], sizeof q[0]), 0) << i;
+  }
+}
