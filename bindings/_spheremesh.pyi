@@ -128,5 +128,6 @@ def approximation_error(input_vertices: np.ndarray, input_triangles: np.ndarray,
     sphere-mesh, as `spheremesh evaluate --json`: {"hausdorff", "m12" (input -> sphere-mesh),
     "m21" (sphere-mesh -> input)}, in percent of the input's bounding-box diagonal. `samples`
     area samples per surface; the sphere-mesh is sampled through its boundary mesh at
-    `resolution`. The input is prepared first (welded, cleaned). ValueError on a wrong shape,
+    `resolution`, outer boundary only (enclosed voids, e.g. inside a hollow shell of slabs, are
+    filled; see docs/measurement.md). The input is prepared first (welded, cleaned). ValueError on a wrong shape,
     an input without area, samples < 1 or a resolution outside [2, 2048]."""
