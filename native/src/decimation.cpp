@@ -67,10 +67,12 @@ class Decimator {
     const int n = static_cast<int>(mesh.vertices.rows());
     const int max_nodes = 2 * n;
     leaf_count_ = n;
+    // Quadrics and intervals by slot: a merged node takes its first child's, so they need
+    // #V entries, not 2 #V, and the new node's stay where its child's were just read.
     quadric_ = vertex_quadrics(mesh, adjacency, importance, options.point_pull);
-    quadric_.resize(max_nodes);
     width_ = vertex_widths(mesh, adjacency);
-    width_.resize(max_nodes);
+    slot_.resize(max_nodes);
+    for (int i = 0; i < n; ++i) slot_[i] = i;
     centre_.resize(max_nodes);
     radius_.assign(max_nodes, 0.0);
     for (int i = 0; i < n; ++i) centre_[i] = mesh.vertices.row(i).transpose();
@@ -175,8 +177,9 @@ class Decimator {
   }
 
   SphereFit fit_pair(int u, int v) const {
-    return fit_sphere(quadric_[u] + quadric_[v],
-                      kRadiusBoundFactor * merged_width(width_[u], width_[v]), centre_[u], centre_[v]);
+    const int a = slot_[u], b = slot_[v];
+    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * merged_width(width_[a], width_[b]),
+                      centre_[u], centre_[v]);
   }
 
   void push_entry(int u, double cost, int partner) {
@@ -226,10 +229,11 @@ class Decimator {
     memory.count = kept;
   }
 
-  // Keeps (cost, v) among u's cheapest pairs; the first met wins a tie.
+  // Keeps (cost, v) among u's cheapest pairs; the first met wins a tie. Merged partners are
+  // purged only when room is needed (every reader purges first): the same pairs are kept.
   void remember_pair(int u, double cost, int v) {
-    purge_merged(u);
     PairMemory& memory = memory_[u];
+    if (memory.count == PairMemory::kKept) purge_merged(u);
     if (memory.count == PairMemory::kKept) {
       const double dropped = std::max(cost, memory.cost[PairMemory::kKept - 1]);
       memory.forgotten_floor = std::min(memory.forgotten_floor, dropped);
@@ -292,9 +296,9 @@ class Decimator {
 
   int collapse(int u, int v, const SphereFit& fit, CollapseHierarchy& record) {
     const int w = node_count_++;
-    quadric_[w] = quadric_[u] + quadric_[v];
-    width_[w] = width_[u];
-    width_[w].merge(width_[v]);
+    const int slot = slot_[w] = slot_[u];
+    quadric_[slot] += quadric_[slot_[v]];
+    width_[slot].merge(width_[slot_[v]]);
     centre_[w] = fit.sphere.head<3>();
     radius_[w] = fit.sphere[3];
     merged_into_[u] = merged_into_[v] = w;
@@ -335,6 +339,7 @@ class Decimator {
   int node_count_ = 0;
   int alive_count_ = 0;
   int alive_at_last_seed_ = -1;
+  std::vector<int> slot_;  // per node: where its quadric and intervals are
   std::vector<SphereQuadric> quadric_;
   std::vector<WidthIntervals> width_;
   std::vector<Eigen::Vector3d> centre_;

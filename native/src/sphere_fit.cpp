@@ -14,33 +14,35 @@ constexpr double kRelativePivot = 1e-9;
 // mark of a nearly free direction (a tube's axis) rather than a real optimum.
 constexpr double kMaxRelativeReach = 100.0;
 
-// Solves m x = rhs for a small symmetric positive semi-definite m by Cholesky without
-// pivoting; false when a pivot is relatively tiny (the system is singular for our purpose).
+// Solves m x = rhs for a small symmetric positive semi-definite m by LDL^T without pivoting (no
+// square roots, one division per pivot: this runs for every pair the decimation scores); false
+// when a pivot is relatively tiny (the system is singular for our purpose). The pivots are
+// those of a Cholesky factorisation squared, so the test is the same.
 template <int N>
 bool solve_spd(const double (&m)[N][N], const double (&rhs)[N], double (&x)[N]) {
-  double l[N][N];
+  double l[N][N], d[N], inverse_d[N];  // unit lower triangle, diagonal
   for (int j = 0; j < N; ++j) {
-    double d = m[j][j];
-    for (int k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
-    if (!(d > kRelativePivot * m[j][j])) return false;
-    l[j][j] = std::sqrt(d);
-    const double inverse = 1.0 / l[j][j];
+    double pivot = m[j][j];
+    for (int k = 0; k < j; ++k) pivot -= l[j][k] * l[j][k] * d[k];
+    if (!(pivot > kRelativePivot * m[j][j])) return false;
+    d[j] = pivot;
+    inverse_d[j] = 1.0 / pivot;
     for (int i = j + 1; i < N; ++i) {
       double s = m[i][j];
-      for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k];
-      l[i][j] = s * inverse;
+      for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k] * d[k];
+      l[i][j] = s * inverse_d[j];
     }
   }
   double y[N];
   for (int i = 0; i < N; ++i) {
     double s = rhs[i];
     for (int k = 0; k < i; ++k) s -= l[i][k] * y[k];
-    y[i] = s / l[i][i];
+    y[i] = s;
   }
   for (int i = N - 1; i >= 0; --i) {
-    double s = y[i];
+    double s = y[i] * inverse_d[i];
     for (int k = i + 1; k < N; ++k) s -= l[k][i] * x[k];
-    x[i] = s / l[i][i];
+    x[i] = s;
   }
   return true;
 }
@@ -113,7 +115,7 @@ SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eige
   const Eigen::Vector3d middle = 0.5 * (u + v);
   const double reach = kMaxRelativeReach * ((v - u).norm() + max_radius) + 1e-300;
   auto plausible = [&](const double* centre) {
-    return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).norm() <= reach;
+    return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).squaredNorm() <= reach * reach;
   };
 
   double s[4];
