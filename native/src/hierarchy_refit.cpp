@@ -129,7 +129,9 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   check_refit_input(hierarchy, vertices);
   const Normalization& normalization = hierarchy.normalization;
   const int leaf_count = hierarchy.leaf_count;
-  if (triangles_.rows() != hierarchy.mesh.triangles.rows() || triangles_ != hierarchy.mesh.triangles ||
+  const Triangles& triangles = hierarchy.mesh.triangles;
+  if (triangles_.rows() != triangles.rows() ||
+      !std::equal(triangles.data(), triangles.data() + triangles.size(), triangles_.data()) ||
       children_ != hierarchy.children) {
     plan_ = make_plan(hierarchy);
     triangles_ = hierarchy.mesh.triangles;

@@ -19,34 +19,38 @@ Eigen::Vector3d corner(const TriangleMesh& mesh, int t, int k) {
 }  // namespace
 
 Eigen::VectorXd curvature_energy(const TriangleMesh& mesh, const MeshAdjacency& adjacency) {
-  const Eigen::Index n = mesh.vertices.rows();
-  std::vector<Eigen::Vector3d> laplacian(n, Eigen::Vector3d::Zero());  // cot-weighted edge sums
-  Eigen::VectorXd area = Eigen::VectorXd::Zero(n);             // barycentric cell areas
-  Eigen::VectorXd angle_sum = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const Eigen::Vector3d x[3] = {corner(mesh, t, 0), corner(mesh, t, 1), corner(mesh, t, 2)};
-    const double double_area = (x[1] - x[0]).cross(x[2] - x[0]).norm();
-    if (!(double_area > 0.0)) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int i = mesh.triangles(t, k);
-      const int j = mesh.triangles(t, (k + 1) % 3), l = mesh.triangles(t, (k + 2) % 3);
-      const Eigen::Vector3d e1 = x[(k + 1) % 3] - x[k], e2 = x[(k + 2) % 3] - x[k];
-      const double cot = e1.dot(e2) / double_area;  // cotangent of the angle at corner k
-      angle_sum[i] += std::atan2(double_area, e1.dot(e2));
-      area[i] += double_area / 6.0;
-      // The angle at i weighs the opposite edge (j, l).
-      const Eigen::Vector3d opposite = x[(k + 2) % 3] - x[(k + 1) % 3];
-      laplacian[j] += cot * opposite;
-      laplacian[l] -= cot * opposite;
-    }
-  }
+  const int n = static_cast<int>(mesh.vertices.rows());
   Eigen::VectorXd energy = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!(area[i] > 0.0)) continue;
+  // Gathered per vertex (both cores, no shared writes), over its triangles in increasing index
+  // and, within one, over the corners in increasing order.
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d laplacian = Eigen::Vector3d::Zero();  // cot-weighted edge sums
+    double area = 0.0, angle_sum = 0.0;                    // barycentric cell area, angles at i
+    for (int c = adjacency.triangle_offsets[i]; c < adjacency.triangle_offsets[i + 1]; ++c) {
+      const int t = adjacency.vertex_corners[c] / 3, own = adjacency.vertex_corners[c] % 3;
+      const Eigen::Vector3d x[3] = {corner(mesh, t, 0), corner(mesh, t, 1), corner(mesh, t, 2)};
+      const double double_area = (x[1] - x[0]).cross(x[2] - x[0]).norm();
+      if (!(double_area > 0.0)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d e1 = x[(k + 1) % 3] - x[k], e2 = x[(k + 2) % 3] - x[k];
+        if (k == own) {
+          angle_sum += std::atan2(double_area, e1.dot(e2));
+          area += double_area / 6.0;
+          continue;
+        }
+        // The angle at corner k weighs its opposite edge, whose ends are i and one other.
+        const double cot = e1.dot(e2) / double_area;
+        const Eigen::Vector3d opposite = x[(k + 2) % 3] - x[(k + 1) % 3];
+        if ((k + 1) % 3 == own) laplacian += cot * opposite;
+        else laplacian -= cot * opposite;
+      }
+    }
+    if (!(area > 0.0)) continue;
     // Laplace-Beltrami of the position is -2 H n: |.|^2 = 4 H^2.
-    const double four_h2 = (laplacian[i] / (2.0 * area[i])).squaredNorm();
-    const double full_turn = adjacency.on_boundary(static_cast<int>(i)) ? M_PI : 2.0 * M_PI;
-    const double gauss = (full_turn - angle_sum[i]) / area[i];
+    const double four_h2 = (laplacian / (2.0 * area)).squaredNorm();
+    const double full_turn = adjacency.on_boundary(i) ? M_PI : 2.0 * M_PI;
+    const double gauss = (full_turn - angle_sum) / area;
     energy[i] = std::max(0.0, four_h2 - 2.0 * gauss);
   }
   return energy;
