@@ -189,9 +189,9 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     const Eigen::Vector3d centre_u = first_is_u ? first.centre : second.centre;
     const Eigen::Vector3d centre_v = first_is_u ? second.centre : first.centre;
     first.quadric += second.quadric;  // a sum of two: the same bits in either order
-    first.widths.merge(second.widths);
-    const SphereFit fit =
-        fit_sphere(first.quadric, kRadiusBoundFactor * first.widths.width(), centre_u, centre_v);
+    const double width = kernels.merge_intervals(first.widths.low.data(), first.widths.high.data(),
+                                                 second.widths.low.data(), second.widths.high.data());
+    const SphereFit fit = fit_sphere(first.quadric, kRadiusBoundFactor * width, centre_u, centre_v);
     first.centre = fit.sphere.head<3>();
     first.node = w;
     write_sphere(w, first.centre, fit.sphere[3]);

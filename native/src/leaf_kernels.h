@@ -27,6 +27,10 @@ struct LeafKernels {
   /// Width intervals (33 lows, 33 highs) of vertex i's barycentric cell.
   void (*cell_intervals)(const LeafMeshView& mesh, const float* projections, int i, float* low,
                          float* high);
+  /// Merges the intervals (low, high) with (other_low, other_high), in place, and returns the
+  /// width of the result as WidthIntervals::width() does (one pass, no reload: the refit
+  /// merges intervals it has just written).
+  double (*merge_intervals)(float* low, float* high, const float* other_low, const float* other_high);
   /// The SQEM of vertex i's cell: 15 doubles in SphereQuadric's order (a, b, c).
   void (*cell_quadric)(const LeafMeshView& mesh, const double* planes, double point_pull, int i,
                        double* quadric);

@@ -83,6 +83,18 @@ void cell_intervals(const LeafMeshView& mesh, const float* projections, int i, f
   high_out[kLast] = high_last;
 }
 
+double merge_intervals(float* low, float* high, const float* other_low, const float* other_high) {
+  using Head = Eigen::Array<float, kLanes - 1, 1>;
+  constexpr int kLast = kLanes - 1;
+  Eigen::Map<Head> low_head(low), high_head(high);
+  low_head = low_head.min(Eigen::Map<const Head>(other_low));
+  high_head = high_head.max(Eigen::Map<const Head>(other_high));
+  low[kLast] = other_low[kLast] < low[kLast] ? other_low[kLast] : low[kLast];
+  high[kLast] = other_high[kLast] > high[kLast] ? other_high[kLast] : high[kLast];
+  const float smallest = std::min((high_head - low_head).minCoeff(), high[kLast] - low[kLast]);
+  return smallest > 0.0f ? smallest : 0.0;
+}
+
 // Q_i = sum over its triangles t (in increasing index) of w_{i,t} Q_t, Q_t the plane's SQEM
 // (sphere_quadric.h: a_k = 2 nb_i nb_j, b = 2 o nb, c = o^2, nb = (n, 1)), then the point pull.
 // Lane by lane, these are the products and sums SphereQuadric::from_plane and operator+= make.
@@ -129,4 +141,4 @@ void cell_quadric(const LeafMeshView& mesh, const double* planes, double point_p
 
 }  // namespace
 
-const LeafKernels leaf_kernels = {&projections, &cell_intervals, &cell_quadric};
+const LeafKernels leaf_kernels = {&projections, &cell_intervals, &merge_intervals, &cell_quadric};

@@ -1,6 +1,8 @@
 // The leaf kernels for AVX2 (see leaf_kernels.h); native/CMakeLists.txt compiles this file
 // alone with -mavx2 -ffp-contract=off on x86-64. Eigen is renamed here so that its templates,
 // instantiated for AVX2, never merge at link time with the baseline ones.
+#include <algorithm>
+
 #include "leaf_kernels.h"
 
 #if defined(__AVX2__)

@@ -1,4 +1,6 @@
 // The leaf kernels for the baseline target (see leaf_kernels.h).
+#include <algorithm>
+
 #include <Eigen/Core>
 
 #include "leaf_kernels.h"

@@ -101,6 +101,24 @@ TEST(LeafKernels, CellQuadricIsTheWeightedSumOfItsPlanes) {
   }
 }
 
+// The refit's fused merge is WidthIntervals::merge followed by width().
+TEST(LeafKernels, MergeIntervalsIsMergeThenWidth) {
+  const Fixture f;
+  WidthProjections projections;
+  width_projections(f.mesh.vertices, projections);
+  const int n = static_cast<int>(f.mesh.vertices.rows());
+  for (int i = 0; i + 1 < n; ++i) {
+    WidthIntervals expected = vertex_width(f.mesh, f.adjacency, projections, i);
+    const WidthIntervals other = vertex_width(f.mesh, f.adjacency, projections, (7 * i + 3) % n);
+    WidthIntervals merged = expected;
+    const double width = leaf_kernels().merge_intervals(merged.low.data(), merged.high.data(),
+                                                        other.low.data(), other.high.data());
+    expected.merge(other);
+    ASSERT_EQ(std::memcmp(&merged, &expected, sizeof merged), 0) << i;
+    ASSERT_EQ(width, expected.width()) << i;
+  }
+}
+
 TEST(LeafKernels, Avx2BuildGivesTheBaselineBits) {
   if (!avx2_kernel::leaf_kernels_built || !__builtin_cpu_supports("avx2"))
     GTEST_SKIP() << "no AVX2 build or processor";
@@ -127,5 +145,16 @@ TEST(LeafKernels, Avx2BuildGivesTheBaselineBits) {
     base.cell_quadric(mesh, &planes[0].normal[0], 1e-2, i, q[0]);
     avx2.cell_quadric(mesh, &planes[0].normal[0], 1e-2, i, q[1]);
     ASSERT_EQ(std::memcmp(q[0], q[1], sizeof q[0]), 0) << i;
+    if (i == 0) continue;
+    for (int k = 0; k < 2; ++k) {
+      const LeafKernels& kernels = k == 0 ? base : avx2;
+      kernels.cell_intervals(mesh, p_base.data(), i - 1, low[k] + 0, high[k] + 0);
+    }
+    float other_low[33], other_high[33];
+    base.cell_intervals(mesh, p_base.data(), i, other_low, other_high);
+    const double width_base = base.merge_intervals(low[0], high[0], other_low, other_high);
+    const double width_avx2 = avx2.merge_intervals(low[1], high[1], other_low, other_high);
+    ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
+    ASSERT_EQ(width_base, width_avx2) << i;
   }
 }
