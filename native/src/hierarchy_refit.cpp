@@ -63,16 +63,21 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
   // Post-order, larger child first: while the smaller one is evaluated, only the larger's
   // result waits, so the evaluation stack grows by one only where a subtree at least halves.
   std::vector<std::pair<int, bool>> to_visit;  // node, children already listed
+  int leaves_listed = 0;
   for (const int root : subtree_roots) {
     plan.slot[root] = plan.slot_count++;
+    plan.subtree_first_leaf.push_back(leaves_listed);
     to_visit.push_back({root, false});
     int depth = 0;
     while (!to_visit.empty()) {
       const auto [node, expanded] = to_visit.back();
       to_visit.pop_back();
       if (node < leaf_count || expanded) {
-        plan.post_order.push_back(node);
+        // Which child comes first is known here: the larger, pushed last.
+        const bool swapped = node >= leaf_count && size[child(node, 1)] > size[child(node, 0)];
+        plan.post_order.push_back(swapped ? ~node : node);
         depth += node < leaf_count ? 1 : -1;  // a merge takes two pending states, leaves one
+        if (node < leaf_count) ++leaves_listed;
         plan.max_stack_depth = std::max(plan.max_stack_depth, depth);
         continue;
       }
@@ -85,6 +90,13 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
     plan.subtree_offsets.push_back(static_cast<int>(plan.post_order.size()));
   }
   for (const int node : plan.upper_nodes) plan.slot[node] = plan.slot_count++;
+  plan.staged_at.assign(node_count, -1);
+  for (size_t k = 0; k < plan.post_order.size(); ++k) {
+    const int entry = plan.post_order[k];
+    plan.staged_at[entry < 0 ? ~entry : entry] = static_cast<int>(k);
+  }
+  for (size_t k = 0; k < plan.upper_nodes.size(); ++k)
+    plan.staged_at[plan.upper_nodes[k]] = static_cast<int>(plan.post_order.size() + k);
 
   // Vertices in the order the traversal meets them; triangles in the order their first corner
   // is met; each vertex's lists mapped, keeping their order.
@@ -92,7 +104,7 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
   plan.renumbered.assign(leaf_count, -1);
   plan.vertex_of.reserve(leaf_count);
   for (const int node : plan.post_order) {
-    if (node >= leaf_count) continue;
+    if (node < 0 || node >= leaf_count) continue;
     plan.renumbered[node] = static_cast<int>(plan.vertex_of.size());
     plan.vertex_of.push_back(node);
   }
@@ -167,25 +179,25 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
                              plan_.adjacency.triangle_offsets.data(),
                              plan_.adjacency.vertex_corners.data()};
   const double point_pull = hierarchy.options.point_pull;
-  Spheres& spheres = hierarchy.node_spheres;
-  spheres.resize(hierarchy.node_count(), 4);
-  auto write_sphere = [&](int node, const Eigen::Vector3d& centre, double radius) {
+  staged_.resize(hierarchy.node_count(), 4);
+  auto stage_sphere = [&](int at, const Eigen::Vector3d& centre, double radius) {
     const Eigen::Vector3d c = centre * normalization.scale + normalization.centre;
-    spheres.row(node) << c.x(), c.y(), c.z(), radius * normalization.scale;
+    double* row = staged_.row(at).data();
+    row[0] = c.x();
+    row[1] = c.y();
+    row[2] = c.z();
+    row[3] = radius * normalization.scale;
   };
-  auto leaf_state = [&](int vertex, NodeState& state) {
-    const int i = plan_.renumbered[vertex];
+  auto leaf_state = [&](int i, int at, NodeState& state) {  // i: renumbered vertex
     kernels.cell_quadric(mesh, &planes_[0].normal[0], point_pull, i, state.quadric.a);
     kernels.cell_intervals(mesh, projections_[0].data(), i, state.widths.low.data(),
                            state.widths.high.data());
     state.centre = positions.row(i).transpose();
-    state.node = vertex;
-    write_sphere(vertex, state.centre, 0.0);
+    stage_sphere(at, state.centre, 0.0);
   };
-  // Merges `second` into `first` (whichever child each is) as node w.
-  auto merge_into = [&](int w, NodeState& first, const NodeState& second) {
-    const std::array<int, 2>& pair = hierarchy.children[w - leaf_count];
-    const bool first_is_u = first.node == pair[0];
+  // Merges `second` into `first` as a node staged at `at`; first_is_u: `first` is its
+  // children[k][0] (the fit's u).
+  auto merge_into = [&](int at, bool first_is_u, NodeState& first, const NodeState& second) {
     const Eigen::Vector3d centre_u = first_is_u ? first.centre : second.centre;
     const Eigen::Vector3d centre_v = first_is_u ? second.centre : first.centre;
     first.quadric += second.quadric;  // a sum of two: the same bits in either order
@@ -193,8 +205,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
                                                  second.widths.low.data(), second.widths.high.data());
     const SphereFit fit = fit_sphere(first.quadric, kRadiusBoundFactor * width, centre_u, centre_v);
     first.centre = fit.sphere.head<3>();
-    first.node = w;
-    write_sphere(w, first.centre, fit.sphere[3]);
+    stage_sphere(at, first.centre, fit.sphere[3]);
   };
 
   const int subtree_count = static_cast<int>(plan_.subtree_offsets.size()) - 1;
@@ -203,24 +214,33 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     std::vector<NodeState> stack(plan_.max_stack_depth);
 #pragma omp for schedule(dynamic, 1)
     for (int s = 0; s < subtree_count; ++s) {
-      int depth = 0;
+      int depth = 0, leaf = plan_.subtree_first_leaf[s];  // leaves come in renumbered order
       for (int k = plan_.subtree_offsets[s]; k < plan_.subtree_offsets[s + 1]; ++k) {
-        const int node = plan_.post_order[k];
-        if (node < leaf_count) {
-          leaf_state(node, stack[depth++]);
+        const int entry = plan_.post_order[k];
+        if (entry >= 0 && entry < leaf_count) {
+          leaf_state(leaf++, k, stack[depth++]);
         } else {
           --depth;
-          merge_into(node, stack[depth - 1], stack[depth]);
+          merge_into(k, entry >= 0, stack[depth - 1], stack[depth]);
         }
       }
-      pending_states_[plan_.slot[plan_.post_order[plan_.subtree_offsets[s + 1] - 1]]] = stack[0];
+      const int root = plan_.post_order[plan_.subtree_offsets[s + 1] - 1];
+      pending_states_[plan_.slot[root < 0 ? ~root : root]] = stack[0];
     }
   }
   for (const int w : plan_.upper_nodes) {
     const std::array<int, 2>& pair = hierarchy.children[w - leaf_count];
     NodeState& state = pending_states_[plan_.slot[w]];
     state = pending_states_[plan_.slot[pair[0]]];
-    merge_into(w, state, pending_states_[plan_.slot[pair[1]]]);
+    merge_into(plan_.staged_at[w], true, state, pending_states_[plan_.slot[pair[1]]]);
+  }
+
+  // 3. Into node order: sequential stores, independent loads.
+  Spheres& spheres = hierarchy.node_spheres;
+  spheres.resize(hierarchy.node_count(), 4);
+#pragma omp parallel for schedule(static)
+  for (int node = 0; node < hierarchy.node_count(); ++node) {
+    spheres.row(node) = staged_.row(plan_.staged_at[node]);
   }
   hierarchy.mesh.vertices = vertices;
 }

@@ -40,12 +40,19 @@ class HierarchyRefitter {
   // renumbered in the order the traversal meets them, and the mesh with them, so that a
   // subtree reads its vertices, triangles and their neighbours from nearby memory.
   struct Plan {
-    std::vector<int> post_order;    // the subtrees' nodes (original ids), subtree after subtree
+    // The subtrees' nodes, subtree after subtree: a leaf as its id; a merge as its id when its
+    // first evaluated child is children[k][0], as ~id (negative) when it is children[k][1].
+    std::vector<int> post_order;
     std::vector<int> subtree_offsets;  // subtree s: post_order[offsets[s] .. offsets[s + 1])
+    std::vector<int> subtree_first_leaf;  // renumbered id of subtree s's first leaf
     std::vector<int> upper_nodes;   // nodes above the subtrees, children before parents
     std::vector<int> slot;          // per node: its pending state among subtree roots and
                                     // upper nodes (the subtree's last node is its root), else -1
     int slot_count = 0;
+    // Per node: where its sphere is staged (its index in post_order; upper nodes after them).
+    // Spheres are written in traversal order and gathered into node order in one pass: written
+    // straight into node order, the scattered stores cost a third of the refit.
+    std::vector<int> staged_at;
     int max_stack_depth = 0;        // of any subtree's post-order evaluation
     std::vector<int> vertex_of;     // renumbered vertex -> hierarchy vertex
     std::vector<int> renumbered;    // hierarchy vertex -> renumbered vertex
@@ -60,7 +67,6 @@ class HierarchyRefitter {
     SphereQuadric quadric;
     WidthIntervals widths;
     Eigen::Vector3d centre;
-    int node;
   };
 
   // Connectivity the cached parts were built for.
@@ -72,6 +78,7 @@ class HierarchyRefitter {
   std::vector<TrianglePlane> planes_;
   WidthProjections projections_;
   std::vector<NodeState> pending_states_;  // per plan slot
+  Spheres staged_;                         // per plan_.staged_at
 };
 
 }  // namespace spheremesh
