@@ -17,6 +17,17 @@ namespace {
 constexpr int kSubtreesPerForest = 64;
 constexpr int kMinSubtreeNodes = 256;
 
+// a[0, n) == b[0, n), on both cores (a refit compares its hierarchy's connectivity each time).
+bool same_ints(const int* a, const int* b, std::ptrdiff_t n) {
+  constexpr std::ptrdiff_t kChunk = 1 << 14;
+  bool same = true;
+#pragma omp parallel for schedule(static) reduction(&& : same)
+  for (std::ptrdiff_t begin = 0; begin < n; begin += kChunk) {
+    same = same && std::equal(a + begin, a + std::min(n, begin + kChunk), b + begin);
+  }
+  return same;
+}
+
 void check_refit_input(const CollapseHierarchy& hierarchy, const Vertices& vertices) {
   if (vertices.rows() != hierarchy.leaf_count) {
     throw InputError("refit: expected " + std::to_string(hierarchy.leaf_count) +
@@ -67,6 +78,7 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
   for (const int root : subtree_roots) {
     plan.slot[root] = plan.slot_count++;
     plan.subtree_first_leaf.push_back(leaves_listed);
+    plan.subtree_first_merge.push_back(static_cast<int>(plan.post_order.size()) - leaves_listed);
     to_visit.push_back({root, false});
     int depth = 0;
     while (!to_visit.empty()) {
@@ -90,13 +102,13 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
     plan.subtree_offsets.push_back(static_cast<int>(plan.post_order.size()));
   }
   for (const int node : plan.upper_nodes) plan.slot[node] = plan.slot_count++;
-  plan.staged_at.assign(node_count, -1);
-  for (size_t k = 0; k < plan.post_order.size(); ++k) {
-    const int entry = plan.post_order[k];
-    plan.staged_at[entry < 0 ? ~entry : entry] = static_cast<int>(k);
+  plan.staged_at.assign(hierarchy.collapse_count(), -1);
+  int merges_listed = 0;
+  for (const int entry : plan.post_order) {
+    if (entry >= 0 && entry < leaf_count) continue;
+    plan.staged_at[(entry < 0 ? ~entry : entry) - leaf_count] = merges_listed++;
   }
-  for (size_t k = 0; k < plan.upper_nodes.size(); ++k)
-    plan.staged_at[plan.upper_nodes[k]] = static_cast<int>(plan.post_order.size() + k);
+  for (const int node : plan.upper_nodes) plan.staged_at[node - leaf_count] = merges_listed++;
 
   // Vertices in the order the traversal meets them; triangles in the order their first corner
   // is met; each vertex's lists mapped, keeping their order.
@@ -142,9 +154,11 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   const Normalization& normalization = hierarchy.normalization;
   const int leaf_count = hierarchy.leaf_count;
   const Triangles& triangles = hierarchy.mesh.triangles;
-  if (triangles_.rows() != triangles.rows() ||
-      !std::equal(triangles.data(), triangles.data() + triangles.size(), triangles_.data()) ||
-      children_ != hierarchy.children) {
+  static_assert(sizeof(hierarchy.children[0]) == 2 * sizeof(int));
+  if (triangles_.rows() != triangles.rows() || children_.size() != hierarchy.children.size() ||
+      !same_ints(triangles.data(), triangles_.data(), triangles.size()) ||
+      !same_ints(reinterpret_cast<const int*>(hierarchy.children.data()),
+                 reinterpret_cast<const int*>(children_.data()), 2 * std::ptrdiff_t(children_.size()))) {
     plan_ = make_plan(hierarchy);
     triangles_ = hierarchy.mesh.triangles;
     children_ = hierarchy.children;
@@ -179,7 +193,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
                              plan_.adjacency.triangle_offsets.data(),
                              plan_.adjacency.vertex_corners.data()};
   const double point_pull = hierarchy.options.point_pull;
-  staged_.resize(hierarchy.node_count(), 4);
+  staged_.resize(hierarchy.collapse_count(), 4);
   auto stage_sphere = [&](int at, const Eigen::Vector3d& centre, double radius) {
     const Eigen::Vector3d c = centre * normalization.scale + normalization.centre;
     double* row = staged_.row(at).data();
@@ -188,12 +202,11 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     row[2] = c.z();
     row[3] = radius * normalization.scale;
   };
-  auto leaf_state = [&](int i, int at, NodeState& state) {  // i: renumbered vertex
+  auto leaf_state = [&](int i, NodeState& state) {  // i: renumbered vertex
     kernels.cell_quadric(mesh, &planes_[0].normal[0], point_pull, i, state.quadric.a);
     kernels.cell_intervals(mesh, projections_[0].data(), i, state.widths.low.data(),
                            state.widths.high.data());
     state.centre = positions.row(i).transpose();
-    stage_sphere(at, state.centre, 0.0);
   };
   // Merges `second` into `first` as a node staged at `at`; first_is_u: `first` is its
   // children[k][0] (the fit's u).
@@ -214,14 +227,15 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     std::vector<NodeState> stack(plan_.max_stack_depth);
 #pragma omp for schedule(dynamic, 1)
     for (int s = 0; s < subtree_count; ++s) {
-      int depth = 0, leaf = plan_.subtree_first_leaf[s];  // leaves come in renumbered order
+      // Leaves come in renumbered order, merges in staging order.
+      int depth = 0, leaf = plan_.subtree_first_leaf[s], merge = plan_.subtree_first_merge[s];
       for (int k = plan_.subtree_offsets[s]; k < plan_.subtree_offsets[s + 1]; ++k) {
         const int entry = plan_.post_order[k];
         if (entry >= 0 && entry < leaf_count) {
-          leaf_state(leaf++, k, stack[depth++]);
+          leaf_state(leaf++, stack[depth++]);
         } else {
           --depth;
-          merge_into(k, entry >= 0, stack[depth - 1], stack[depth]);
+          merge_into(merge++, entry >= 0, stack[depth - 1], stack[depth]);
         }
       }
       const int root = plan_.post_order[plan_.subtree_offsets[s + 1] - 1];
@@ -232,15 +246,22 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     const std::array<int, 2>& pair = hierarchy.children[w - leaf_count];
     NodeState& state = pending_states_[plan_.slot[w]];
     state = pending_states_[plan_.slot[pair[0]]];
-    merge_into(plan_.staged_at[w], true, state, pending_states_[plan_.slot[pair[1]]]);
+    merge_into(plan_.staged_at[w - leaf_count], true, state, pending_states_[plan_.slot[pair[1]]]);
   }
 
-  // 3. Into node order: sequential stores, independent loads.
+  // 3. Into node order: sequential stores, independent loads. A leaf is its vertex, mapped to
+  //    the normalised units and back as the decimation does.
   Spheres& spheres = hierarchy.node_spheres;
   spheres.resize(hierarchy.node_count(), 4);
 #pragma omp parallel for schedule(static)
   for (int node = 0; node < hierarchy.node_count(); ++node) {
-    spheres.row(node) = staged_.row(plan_.staged_at[node]);
+    if (node < leaf_count) {
+      const Eigen::RowVector3d unit =
+          (vertices.row(node) - normalization.centre.transpose()) / normalization.scale;
+      spheres.row(node) << unit * normalization.scale + normalization.centre.transpose(), 0.0;
+    } else {
+      spheres.row(node) = staged_.row(plan_.staged_at[node - leaf_count]);
+    }
   }
   hierarchy.mesh.vertices = vertices;
 }

@@ -104,11 +104,14 @@ void triangle_planes(const TriangleMesh& mesh, const Eigen::VectorXd& importance
     const Eigen::Vector3d normal = cross / double_area;
     for (int c = 0; c < 3; ++c) plane.normal[c] = normal[c];
     plane.offset = normal.dot((x0 + x1 + x2) / 3.0);
+    const double sixth_area = double_area / 6.0;
+    const double corner_importance[3] = {importance[mesh.triangles(t, 0)], importance[mesh.triangles(t, 1)],
+                                         importance[mesh.triangles(t, 2)]};
     for (int k = 0; k < 3; ++k) {
-      const double own = importance[mesh.triangles(t, k)];
-      const double others = importance[mesh.triangles(t, (k + 1) % 3)] + importance[mesh.triangles(t, (k + 2) % 3)];
+      const double own = corner_importance[k];
+      const double others = corner_importance[(k + 1) % 3] + corner_importance[(k + 2) % 3];
       // Exact integral over the cell of an importance linear over t (SPEC §3).
-      plane.corner_weight[k] = double_area / 6.0 * (11.0 / 18.0 * own + 7.0 / 36.0 * others);
+      plane.corner_weight[k] = sixth_area * (11.0 / 18.0 * own + 7.0 / 36.0 * others);
     }
   }
 }

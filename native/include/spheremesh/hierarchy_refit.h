@@ -44,14 +44,16 @@ class HierarchyRefitter {
     // first evaluated child is children[k][0], as ~id (negative) when it is children[k][1].
     std::vector<int> post_order;
     std::vector<int> subtree_offsets;  // subtree s: post_order[offsets[s] .. offsets[s + 1])
-    std::vector<int> subtree_first_leaf;  // renumbered id of subtree s's first leaf
+    std::vector<int> subtree_first_leaf;   // renumbered id of subtree s's first leaf
+    std::vector<int> subtree_first_merge;  // staging row of subtree s's first merge
     std::vector<int> upper_nodes;   // nodes above the subtrees, children before parents
     std::vector<int> slot;          // per node: its pending state among subtree roots and
                                     // upper nodes (the subtree's last node is its root), else -1
     int slot_count = 0;
-    // Per node: where its sphere is staged (its index in post_order; upper nodes after them).
-    // Spheres are written in traversal order and gathered into node order in one pass: written
-    // straight into node order, the scattered stores cost a third of the refit.
+    // Per collapse k: the row where node leaf_count + k's sphere is staged (merges in traversal
+    // order, upper nodes after them). Spheres are written in traversal order and gathered into
+    // node order in one pass: written straight into node order, the scattered stores cost a
+    // third of the refit. (Leaves are written from the positions, in order.)
     std::vector<int> staged_at;
     int max_stack_depth = 0;        // of any subtree's post-order evaluation
     std::vector<int> vertex_of;     // renumbered vertex -> hierarchy vertex
