@@ -1,5 +1,7 @@
 #include "spheremesh/hierarchy_refit.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -77,7 +79,6 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
   int leaves_listed = 0;
   for (const int root : subtree_roots) {
     plan.slot[root] = plan.slot_count++;
-    plan.subtree_first_leaf.push_back(leaves_listed);
     plan.subtree_first_merge.push_back(static_cast<int>(plan.post_order.size()) - leaves_listed);
     to_visit.push_back({root, false});
     int depth = 0;
@@ -110,41 +111,51 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
   }
   for (const int node : plan.upper_nodes) plan.staged_at[node - leaf_count] = merges_listed++;
 
-  // Vertices in the order the traversal meets them; triangles in the order their first corner
-  // is met; each vertex's lists mapped, keeping their order.
-  const MeshAdjacency original = mesh_adjacency(hierarchy.mesh);
-  plan.renumbered.assign(leaf_count, -1);
-  plan.vertex_of.reserve(leaf_count);
-  for (const int node : plan.post_order) {
-    if (node < 0 || node >= leaf_count) continue;
-    plan.renumbered[node] = static_cast<int>(plan.vertex_of.size());
-    plan.vertex_of.push_back(node);
-  }
+  // Each subtree's piece of the mesh.
+  const MeshAdjacency adjacency = mesh_adjacency(hierarchy.mesh);
   const Triangles& triangles = hierarchy.mesh.triangles;
-  std::vector<int> triangle_renumbered(triangles.rows(), -1);
-  plan.triangles.resize(triangles.rows(), 3);
-  int triangle_count = 0;
-  for (const int vertex : plan.vertex_of) {
-    for (int k = original.triangle_offsets[vertex]; k < original.triangle_offsets[vertex + 1]; ++k) {
-      const int t = original.vertex_triangles[k];
-      if (triangle_renumbered[t] >= 0) continue;
-      triangle_renumbered[t] = triangle_count;
-      for (int c = 0; c < 3; ++c) plan.triangles(triangle_count, c) = plan.renumbered[triangles(t, c)];
-      ++triangle_count;
+  std::vector<int> local_vertex(leaf_count, -1), local_triangle(triangles.rows(), -1);
+  for (size_t s = 0; s + 1 < plan.subtree_offsets.size(); ++s) {
+    SubtreeMesh& piece = plan.subtree_meshes.emplace_back();
+    for (int k = plan.subtree_offsets[s]; k < plan.subtree_offsets[s + 1]; ++k) {
+      const int entry = plan.post_order[k];
+      if (entry < 0 || entry >= leaf_count) continue;
+      local_vertex[entry] = static_cast<int>(piece.vertices.size());
+      piece.vertices.push_back(entry);
     }
-  }
-  MeshAdjacency& adjacency = plan.adjacency;
-  adjacency.neighbour_offsets.assign(1, 0);
-  adjacency.triangle_offsets.assign(1, 0);
-  for (const int vertex : plan.vertex_of) {
-    for (int k = original.neighbour_offsets[vertex]; k < original.neighbour_offsets[vertex + 1]; ++k)
-      adjacency.neighbours.push_back(plan.renumbered[original.neighbours[k]]);
-    for (int k = original.triangle_offsets[vertex]; k < original.triangle_offsets[vertex + 1]; ++k) {
-      const int corner = original.vertex_corners[k];
-      adjacency.vertex_corners.push_back(3 * triangle_renumbered[corner / 3] + corner % 3);
+    piece.leaf_count = static_cast<int>(piece.vertices.size());
+    piece.neighbour_offsets.push_back(0);
+    piece.triangle_offsets.push_back(0);
+    for (int i = 0; i < piece.leaf_count; ++i) {
+      const int vertex = piece.vertices[i];
+      for (int k = adjacency.neighbour_offsets[vertex]; k < adjacency.neighbour_offsets[vertex + 1]; ++k) {
+        const int neighbour = adjacency.neighbours[k];
+        if (local_vertex[neighbour] < 0) {
+          local_vertex[neighbour] = static_cast<int>(piece.vertices.size());
+          piece.vertices.push_back(neighbour);
+        }
+        piece.neighbours.push_back(local_vertex[neighbour]);
+      }
+      for (int k = adjacency.triangle_offsets[vertex]; k < adjacency.triangle_offsets[vertex + 1]; ++k) {
+        const int t = adjacency.vertex_corners[k] / 3;
+        if (local_triangle[t] < 0) {
+          // Its corners are the leaf and two of its neighbours: all local already.
+          local_triangle[t] = static_cast<int>(piece.triangles.size() / 3);
+          for (int c = 0; c < 3; ++c) piece.triangles.push_back(local_vertex[triangles(t, c)]);
+        }
+        piece.vertex_corners.push_back(3 * local_triangle[t] + adjacency.vertex_corners[k] % 3);
+      }
+      piece.neighbour_offsets.push_back(static_cast<int>(piece.neighbours.size()));
+      piece.triangle_offsets.push_back(static_cast<int>(piece.vertex_corners.size()));
     }
-    adjacency.neighbour_offsets.push_back(static_cast<int>(adjacency.neighbours.size()));
-    adjacency.triangle_offsets.push_back(static_cast<int>(adjacency.vertex_corners.size()));
+    for (const int vertex : piece.vertices) local_vertex[vertex] = -1;
+    for (int i = 0; i < piece.leaf_count; ++i) {
+      const int vertex = piece.vertices[i];
+      for (int k = adjacency.triangle_offsets[vertex]; k < adjacency.triangle_offsets[vertex + 1]; ++k)
+        local_triangle[adjacency.vertex_corners[k] / 3] = -1;
+    }
+    plan.max_subtree_vertices = std::max(plan.max_subtree_vertices, static_cast<int>(piece.vertices.size()));
+    plan.max_subtree_triangles = std::max(plan.max_subtree_triangles, static_cast<int>(piece.triangles.size() / 3));
   }
   return plan;
 }
@@ -162,36 +173,17 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     plan_ = make_plan(hierarchy);
     triangles_ = hierarchy.mesh.triangles;
     children_ = hierarchy.children;
-    renumbered_.triangles = plan_.triangles;
     pending_states_.resize(plan_.slot_count);
   }
 
-  // 1. The renumbered mesh in the units the hierarchy was built in (the stored similarity, not
-  //    a new one, so that quadrics and radius bounds are comparable with the recorded ones),
-  //    its importance (stored, not re-estimated), planes and width projections.
-  Vertices& positions = renumbered_.vertices;
-  positions.resize(leaf_count, 3);
-  importance_.resize(leaf_count);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < leaf_count; ++i) {
-    const int vertex = plan_.vertex_of[i];
-    positions.row(i) = (vertices.row(vertex) - normalization.centre.transpose()) / normalization.scale;
-    importance_[i] = hierarchy.importance[vertex];
-  }
-  triangle_planes(renumbered_, importance_, planes_);
-  width_projections(positions, projections_);
-
-  // 2. Every node from its children, subtree by subtree in parallel, then the nodes above.
-  //    A leaf's state comes from the decimation's own kernels and a merge is the decimation's
-  //    Q_u + Q_v, merged intervals and fit, so the undeformed mesh gives its spheres bit for
-  //    bit. Spheres go out in input units by the decimation's arithmetic.
+  // Every node from its children, subtree by subtree in parallel, then the nodes above. A
+  // subtree first computes its piece of the mesh in the units the hierarchy was built in (the
+  // stored similarity, not a new one, so that quadrics and radius bounds are comparable with
+  // the recorded ones; the stored importance, not a new one): positions, planes, width
+  // projections. A leaf's state then comes from the decimation's own kernels and a merge is the
+  // decimation's Q_u + Q_v, merged intervals and fit, so the undeformed mesh gives its spheres
+  // bit for bit. Spheres go out in input units by the decimation's arithmetic.
   const LeafKernels& kernels = leaf_kernels();
-  const LeafMeshView mesh = {positions.data(),
-                             plan_.triangles.data(),
-                             plan_.adjacency.neighbour_offsets.data(),
-                             plan_.adjacency.neighbours.data(),
-                             plan_.adjacency.triangle_offsets.data(),
-                             plan_.adjacency.vertex_corners.data()};
   const double point_pull = hierarchy.options.point_pull;
   staged_.resize(hierarchy.collapse_count(), 4);
   auto stage_sphere = [&](int at, const Eigen::Vector3d& centre, double radius) {
@@ -201,12 +193,6 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     row[1] = c.y();
     row[2] = c.z();
     row[3] = radius * normalization.scale;
-  };
-  auto leaf_state = [&](int i, NodeState& state) {  // i: renumbered vertex
-    kernels.cell_quadric(mesh, &planes_[0].normal[0], point_pull, i, state.quadric.a);
-    kernels.cell_intervals(mesh, projections_[0].data(), i, state.widths.low.data(),
-                           state.widths.high.data());
-    state.centre = positions.row(i).transpose();
   };
   // Merges `second` into `first` as a node staged at `at`; first_is_u: `first` is its
   // children[k][0] (the fit's u).
@@ -222,17 +208,44 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   };
 
   const int subtree_count = static_cast<int>(plan_.subtree_offsets.size()) - 1;
+  buffers_.resize(omp_get_max_threads());
 #pragma omp parallel
   {
-    std::vector<NodeState> stack(plan_.max_stack_depth);
+    SubtreeBuffers& buffers = buffers_[omp_get_thread_num()];
+    buffers.positions.resize(3 * size_t(plan_.max_subtree_vertices));
+    buffers.importance.resize(plan_.max_subtree_vertices);
+    buffers.projections.resize(kWidthDirectionCount * size_t(plan_.max_subtree_vertices));
+    buffers.planes.resize(kPlaneDoubles * size_t(plan_.max_subtree_triangles));
+    buffers.stack.resize(plan_.max_stack_depth);
+    std::vector<NodeState>& stack = buffers.stack;
 #pragma omp for schedule(dynamic, 1)
     for (int s = 0; s < subtree_count; ++s) {
-      // Leaves come in renumbered order, merges in staging order.
-      int depth = 0, leaf = plan_.subtree_first_leaf[s], merge = plan_.subtree_first_merge[s];
+      const SubtreeMesh& piece = plan_.subtree_meshes[s];
+      const int local_count = static_cast<int>(piece.vertices.size());
+      for (int i = 0; i < local_count; ++i) {
+        const int vertex = piece.vertices[i];
+        Eigen::Map<Eigen::RowVector3d>(&buffers.positions[3 * i]) =
+            (vertices.row(vertex) - normalization.centre.transpose()) / normalization.scale;
+        buffers.importance[i] = hierarchy.importance[vertex];
+      }
+      kernels.planes(buffers.positions.data(), piece.triangles.data(), buffers.importance.data(), 0,
+                     static_cast<int>(piece.triangles.size() / 3), buffers.planes.data());
+      kernels.projections(buffers.positions.data(), 0, local_count, buffers.projections.data());
+      const LeafMeshView mesh = {buffers.positions.data(),    piece.triangles.data(),
+                                 piece.neighbour_offsets.data(), piece.neighbours.data(),
+                                 piece.triangle_offsets.data(),  piece.vertex_corners.data()};
+
+      // Leaves come in local order, merges in staging order.
+      int depth = 0, leaf = 0, merge = plan_.subtree_first_merge[s];
       for (int k = plan_.subtree_offsets[s]; k < plan_.subtree_offsets[s + 1]; ++k) {
         const int entry = plan_.post_order[k];
         if (entry >= 0 && entry < leaf_count) {
-          leaf_state(leaf++, stack[depth++]);
+          NodeState& state = stack[depth++];
+          kernels.cell_quadric(mesh, buffers.planes.data(), point_pull, leaf, state.quadric.a);
+          kernels.cell_intervals(mesh, buffers.projections.data(), leaf, state.widths.low.data(),
+                                 state.widths.high.data());
+          state.centre = Eigen::Map<const Eigen::Vector3d>(&buffers.positions[3 * leaf]);
+          ++leaf;
         } else {
           --depth;
           merge_into(merge++, entry >= 0, stack[depth - 1], stack[depth]);

@@ -21,6 +21,11 @@ struct LeafMeshView {
 constexpr int kPlaneDoubles = 8;
 
 struct LeafKernels {
+  /// Planes (TrianglePlane's layout, kPlaneDoubles each) of triangles [begin, end) of
+  /// `triangles` (3 corners each) over `vertices` (3 doubles each), with `importance` per
+  /// vertex for the corner weights.
+  void (*planes)(const double* vertices, const int* triangles, const double* importance,
+                 int begin, int end, double* planes);
   /// Projections of vertices [begin, end) on the 33 width directions into `projections`
   /// (33 floats per vertex).
   void (*projections)(const double* vertices, int begin, int end, float* projections);

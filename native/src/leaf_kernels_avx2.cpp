@@ -8,6 +8,7 @@
 #if defined(__AVX2__)
 #define Eigen EigenAvx2Leaf
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 
 namespace spheremesh::avx2_kernel {
 const bool leaf_kernels_built = true;

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 
 #include "leaf_kernels.h"
 

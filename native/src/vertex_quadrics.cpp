@@ -91,34 +91,25 @@ LeafMeshView view_of(const TriangleMesh& mesh, const MeshAdjacency& adjacency) {
 
 void triangle_planes(const TriangleMesh& mesh, const Eigen::VectorXd& importance,
                      std::vector<TrianglePlane>& planes) {
+  static_assert(sizeof(TrianglePlane) == kPlaneDoubles * sizeof(double));
   const int m = static_cast<int>(mesh.triangles.rows());
   planes.resize(m);
-#pragma omp parallel for schedule(static)
-  for (int t = 0; t < m; ++t) {
-    const Eigen::Vector3d x0 = corner(mesh, t, 0), x1 = corner(mesh, t, 1), x2 = corner(mesh, t, 2);
-    const Eigen::Vector3d cross = (x1 - x0).cross(x2 - x0);
-    TrianglePlane& plane = planes[t];
-    plane = TrianglePlane{};
-    const double double_area = cross.norm();
-    if (!(double_area > 0.0)) continue;  // also every triangle with a repeated corner
-    const Eigen::Vector3d normal = cross / double_area;
-    for (int c = 0; c < 3; ++c) plane.normal[c] = normal[c];
-    plane.offset = normal.dot((x0 + x1 + x2) / 3.0);
-    const double sixth_area = double_area / 6.0;
-    const double corner_importance[3] = {importance[mesh.triangles(t, 0)], importance[mesh.triangles(t, 1)],
-                                         importance[mesh.triangles(t, 2)]};
-    for (int k = 0; k < 3; ++k) {
-      const double own = corner_importance[k];
-      const double others = corner_importance[(k + 1) % 3] + corner_importance[(k + 2) % 3];
-      // Exact integral over the cell of an importance linear over t (SPEC §3).
-      plane.corner_weight[k] = sixth_area * (11.0 / 18.0 * own + 7.0 / 36.0 * others);
+  const auto kernel = leaf_kernels().planes;
+#pragma omp parallel
+  {
+    // Contiguous ranges, one per thread.
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const int begin = static_cast<int>(int64_t(m) * thread / threads);
+    const int end = static_cast<int>(int64_t(m) * (thread + 1) / threads);
+    if (begin < end) {
+      kernel(mesh.vertices.data(), mesh.triangles.data(), importance.data(), begin, end,
+             &planes[0].normal[0]);
     }
   }
 }
 
 SphereQuadric vertex_quadric(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                              const std::vector<TrianglePlane>& planes, double point_pull, int i) {
-  static_assert(sizeof(TrianglePlane) == kPlaneDoubles * sizeof(double));
   static_assert(sizeof(SphereQuadric) == 15 * sizeof(double));
   SphereQuadric q;
   leaf_kernels().cell_quadric(view_of(mesh, adjacency), &planes[0].normal[0], point_pull, i, q.a);

@@ -34,18 +34,28 @@ class HierarchyRefitter {
   void refit(CollapseHierarchy& hierarchy, const Vertices& vertices);
 
  private:
+  // A subtree's own piece of the mesh, in local vertex ids: its leaves first (in the order the
+  // traversal meets them), then the neighbours they need from other subtrees; the triangles at
+  // its leaves; its leaves' adjacency (LeafMeshView's arrays), each leaf's triangles listed in
+  // their original order, the order the decimation sums them in. A subtree then computes its
+  // planes and projections into buffers of its own, which stay in cache, instead of the
+  // whole mesh's (70 MB of memory traffic per refit otherwise).
+  struct SubtreeMesh {
+    std::vector<int> vertices;  // hierarchy vertex of each local vertex
+    int leaf_count = 0;
+    std::vector<int> triangles;  // 3 local vertices each
+    std::vector<int> neighbour_offsets, neighbours, triangle_offsets, vertex_corners;
+  };
   // The traversal: the forest cut into subtrees small enough to share between threads, each
   // listed in post-order with its larger child first (so a subtree of n leaves needs a stack
-  // of at most log2(n) + 1 pending nodes), and the few nodes above them. The leaves are
-  // renumbered in the order the traversal meets them, and the mesh with them, so that a
-  // subtree reads its vertices, triangles and their neighbours from nearby memory.
+  // of at most log2(n) + 1 pending nodes), and the few nodes above them.
   struct Plan {
     // The subtrees' nodes, subtree after subtree: a leaf as its id; a merge as its id when its
     // first evaluated child is children[k][0], as ~id (negative) when it is children[k][1].
     std::vector<int> post_order;
     std::vector<int> subtree_offsets;  // subtree s: post_order[offsets[s] .. offsets[s + 1])
-    std::vector<int> subtree_first_leaf;   // renumbered id of subtree s's first leaf
     std::vector<int> subtree_first_merge;  // staging row of subtree s's first merge
+    std::vector<SubtreeMesh> subtree_meshes;
     std::vector<int> upper_nodes;   // nodes above the subtrees, children before parents
     std::vector<int> slot;          // per node: its pending state among subtree roots and
                                     // upper nodes (the subtree's last node is its root), else -1
@@ -56,12 +66,7 @@ class HierarchyRefitter {
     // third of the refit. (Leaves are written from the positions, in order.)
     std::vector<int> staged_at;
     int max_stack_depth = 0;        // of any subtree's post-order evaluation
-    std::vector<int> vertex_of;     // renumbered vertex -> hierarchy vertex
-    std::vector<int> renumbered;    // hierarchy vertex -> renumbered vertex
-    Triangles triangles;            // in renumbered vertices, corners in their original order
-    // Of the renumbered mesh (offsets, neighbours, vertex_corners); each vertex's triangles
-    // listed in their original order (the order the decimation sums them in).
-    MeshAdjacency adjacency;
+    int max_subtree_vertices = 0, max_subtree_triangles = 0;
   };
   static Plan make_plan(const CollapseHierarchy& hierarchy);
   // What a node hands to its parent (centre in normalised units).
@@ -70,15 +75,18 @@ class HierarchyRefitter {
     WidthIntervals widths;
     Eigen::Vector3d centre;
   };
+  // One thread's buffers for the subtree it evaluates, kept between refits.
+  struct SubtreeBuffers {
+    std::vector<double> positions, importance, planes;
+    std::vector<float> projections;
+    std::vector<NodeState> stack;
+  };
 
   // Connectivity the cached parts were built for.
   std::vector<std::array<int, 2>> children_;
   Triangles triangles_;
   Plan plan_;
-  TriangleMesh renumbered_;  // normalised positions, plan_.triangles
-  Eigen::VectorXd importance_;  // renumbered
-  std::vector<TrianglePlane> planes_;
-  WidthProjections projections_;
+  std::vector<SubtreeBuffers> buffers_;    // per thread
   std::vector<NodeState> pending_states_;  // per plan slot
   Spheres staged_;                         // per plan_.staged_at
 };
