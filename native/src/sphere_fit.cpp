@@ -14,36 +14,57 @@ constexpr double kRelativePivot = 1e-9;
 // mark of a nearly free direction (a tube's axis) rather than a real optimum.
 constexpr double kMaxRelativeReach = 100.0;
 
-// Solves m x = rhs for a small symmetric positive semi-definite m by LDL^T without pivoting (no
-// square roots, one division per pivot: this runs for every pair the decimation scores); false
-// when a pivot is relatively tiny (the system is singular for our purpose). The pivots are
-// those of a Cholesky factorisation squared, so the test is the same.
+// LDL^T of a small symmetric positive semi-definite m without pivoting (no square roots, one
+// division per pivot: this runs for every pair the decimation scores); false when a pivot is
+// relatively tiny (the system is singular for our purpose). The pivots are those of a
+// Cholesky factorisation squared, so the test is the same. Without pivoting, the factor's
+// leading K x K part is the factor of m's leading K x K block.
 template <int N>
-bool solve_spd(const double (&m)[N][N], const double (&rhs)[N], double (&x)[N]) {
-  double l[N][N], d[N], inverse_d[N];  // unit lower triangle, diagonal
+struct Ldlt {
+  double l[N][N];  // unit lower triangle
+  double inverse_d[N];
+};
+
+template <int N>
+bool factor(const double (&m)[N][N], Ldlt<N>& f) {
+  double d[N];
   for (int j = 0; j < N; ++j) {
     double pivot = m[j][j];
-    for (int k = 0; k < j; ++k) pivot -= l[j][k] * l[j][k] * d[k];
+    for (int k = 0; k < j; ++k) pivot -= f.l[j][k] * f.l[j][k] * d[k];
     if (!(pivot > kRelativePivot * m[j][j])) return false;
     d[j] = pivot;
-    inverse_d[j] = 1.0 / pivot;
+    f.inverse_d[j] = 1.0 / pivot;
     for (int i = j + 1; i < N; ++i) {
       double s = m[i][j];
-      for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k] * d[k];
-      l[i][j] = s * inverse_d[j];
+      for (int k = 0; k < j; ++k) s -= f.l[i][k] * f.l[j][k] * d[k];
+      f.l[i][j] = s * f.inverse_d[j];
     }
   }
-  double y[N];
-  for (int i = 0; i < N; ++i) {
+  return true;
+}
+
+// Solves with the leading K x K block of the factored matrix.
+template <int K, int N>
+void solve(const Ldlt<N>& f, const double (&rhs)[K], double (&x)[K]) {
+  static_assert(K <= N);
+  double y[K];
+  for (int i = 0; i < K; ++i) {
     double s = rhs[i];
-    for (int k = 0; k < i; ++k) s -= l[i][k] * y[k];
+    for (int k = 0; k < i; ++k) s -= f.l[i][k] * y[k];
     y[i] = s;
   }
-  for (int i = N - 1; i >= 0; --i) {
-    double s = y[i] * inverse_d[i];
-    for (int k = i + 1; k < N; ++k) s -= l[k][i] * x[k];
+  for (int i = K - 1; i >= 0; --i) {
+    double s = y[i] * f.inverse_d[i];
+    for (int k = i + 1; k < K; ++k) s -= f.l[k][i] * x[k];
     x[i] = s;
   }
+}
+
+template <int N>
+bool solve_spd(const double (&m)[N][N], const double (&rhs)[N], double (&x)[N]) {
+  Ldlt<N> f;
+  if (!factor(m, f)) return false;
+  solve<N>(f, rhs, x);
   return true;
 }
 
@@ -119,7 +140,8 @@ SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eige
   };
 
   double s[4];
-  if (solve_spd<4>(a, quadric.b, s) && plausible(s)) {
+  Ldlt<4> f;
+  if (factor(a, f) && (solve<4>(f, quadric.b, s), plausible(s))) {
     if (s[3] >= 0.0 && s[3] <= max_radius) {
       // At the free optimum A s = b, so the cost is c - 1/2 b.s.
       const double cost = quadric.c - 0.5 * (quadric.b[0] * s[0] + quadric.b[1] * s[1] +
@@ -127,12 +149,13 @@ SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eige
       return {Eigen::Vector4d(s[0], s[1], s[2], s[3]), cost > 0.0 ? cost : 0.0};
     }
     // Convexity: the constrained optimum lies on the violated bound; minimise q with r fixed.
+    // The centre block is the leading 3 x 3 one: its factor is already there.
     const double bound = s[3] < 0.0 ? 0.0 : max_radius;
-    const double a_qq[3][3] = {{a[0][0], a[0][1], a[0][2]}, {a[1][0], a[1][1], a[1][2]}, {a[2][0], a[2][1], a[2][2]}};
     const double rhs[3] = {quadric.b[0] - a[0][3] * bound, quadric.b[1] - a[1][3] * bound,
                            quadric.b[2] - a[2][3] * bound};
     double q[3];
-    if (solve_spd<3>(a_qq, rhs, q) && plausible(q)) {
+    solve<3>(f, rhs, q);
+    if (plausible(q)) {
       return evaluated(quadric, Eigen::Vector4d(q[0], q[1], q[2], bound));
     }
   }
