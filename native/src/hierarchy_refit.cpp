@@ -35,7 +35,8 @@ void check_refit_input(const CollapseHierarchy& hierarchy, const Vertices& verti
     throw InputError("refit: expected " + std::to_string(hierarchy.leaf_count) +
                      " vertices (the hierarchy's mesh), got " + std::to_string(vertices.rows()));
   }
-  if (!vertices.allFinite()) throw InputError("refit: a vertex coordinate is not finite");
+  // x * 0 is 0 for a finite x and NaN otherwise: one vectorised sum instead of a test per value.
+  if (!((vertices.array() * 0.0).sum() == 0.0)) throw InputError("refit: a vertex coordinate is not finite");
 }
 
 }  // namespace
@@ -266,14 +267,18 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   //    the normalised units and back as the decimation does.
   Spheres& spheres = hierarchy.node_spheres;
   spheres.resize(hierarchy.node_count(), 4);
-#pragma omp parallel for schedule(static)
-  for (int node = 0; node < hierarchy.node_count(); ++node) {
-    if (node < leaf_count) {
+#pragma omp parallel
+  {
+#pragma omp for schedule(static) nowait
+    for (int node = 0; node < leaf_count; ++node) {
       const Eigen::RowVector3d unit =
           (vertices.row(node) - normalization.centre.transpose()) / normalization.scale;
-      spheres.row(node) << unit * normalization.scale + normalization.centre.transpose(), 0.0;
-    } else {
-      spheres.row(node) = staged_.row(plan_.staged_at[node - leaf_count]);
+      spheres.row(node).head<3>() = unit * normalization.scale + normalization.centre.transpose();
+      spheres(node, 3) = 0.0;
+    }
+#pragma omp for schedule(static)
+    for (int k = 0; k < hierarchy.collapse_count(); ++k) {
+      spheres.row(leaf_count + k) = staged_.row(plan_.staged_at[k]);
     }
   }
   hierarchy.mesh.vertices = vertices;
