@@ -181,22 +181,21 @@ double merge_intervals(float* low, float* high, const float* other_low, const fl
 // Lane by lane, these are the products and sums SphereQuadric::from_plane and operator+= make.
 void cell_quadric(const LeafMeshView& mesh, const double* planes, double point_pull, int i,
                   double* quadric) {
-  using Eigen::Array2d;
   using Eigen::Array4d;
-  Array4d a0 = Array4d::Zero(), b = Array4d::Zero();  // a00..a03, b0..b3
-  Eigen::Array3d a1 = Eigen::Array3d::Zero();         // a11 a12 a13
-  Array2d a2 = Array2d::Zero();                       // a22 a23
+  // Rows of the upper triangle of A as whole packets: a0 = a00..a03; the lanes of a1 and a2
+  // past a11..a13 and a22..a23 read the plane's next numbers and are dropped at the end.
+  Array4d a0 = Array4d::Zero(), a1 = Array4d::Zero(), a2 = Array4d::Zero(), b = Array4d::Zero();
   double a33 = 0.0, c = 0.0, cell_weight = 0.0;
   for (int k = mesh.triangle_offsets[i]; k < mesh.triangle_offsets[i + 1]; ++k) {
     const int corner = mesh.vertex_corners[k];
     const double* plane = planes + kPlaneDoubles * (corner / 3);
     const double w = plane[5 + corner % 3];
     if (!(w > 0.0)) continue;  // a triangle of zero area
-    const Eigen::Map<const Array4d> nb(plane);
+    const Eigen::Map<const Array4d> nb(plane), from_n1(plane + 1), from_n2(plane + 2);
     const double offset = plane[4];
     a0 += w * ((2.0 * nb[0]) * nb);
-    a1 += w * ((2.0 * nb[1]) * nb.tail<3>());
-    a2 += w * ((2.0 * nb[2]) * nb.tail<2>());
+    a1 += w * ((2.0 * nb[1]) * from_n1);
+    a2 += w * ((2.0 * nb[2]) * from_n2);
     a33 += w * 2.0;
     b += w * ((2.0 * offset) * nb);
     c += w * (offset * offset);
