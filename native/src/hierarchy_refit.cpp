@@ -20,7 +20,8 @@ constexpr int kSubtreesPerForest = 64;
 constexpr int kMinSubtreeNodes = 256;
 
 // a[0, n) == b[0, n), on both cores (a refit compares its hierarchy's connectivity each time).
-bool same_ints(const int* a, const int* b, std::ptrdiff_t n) {
+template <typename T>
+bool same_values(const T* a, const T* b, std::ptrdiff_t n) {
   constexpr std::ptrdiff_t kChunk = 1 << 14;
   bool same = true;
 #pragma omp parallel for schedule(static) reduction(&& : same)
@@ -143,6 +144,11 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
           // Its corners are the leaf and two of its neighbours: all local already.
           local_triangle[t] = static_cast<int>(piece.triangles.size() / 3);
           for (int c = 0; c < 3; ++c) piece.triangles.push_back(local_vertex[triangles(t, c)]);
+          for (int c = 0; c < 3; ++c) {
+            piece.corner_importance.push_back(corner_importance_of(
+                hierarchy.importance[triangles(t, c)], hierarchy.importance[triangles(t, (c + 1) % 3)],
+                hierarchy.importance[triangles(t, (c + 2) % 3)]));
+          }
         }
         piece.vertex_corners.push_back(3 * local_triangle[t] + adjacency.vertex_corners[k] % 3);
       }
@@ -168,12 +174,15 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   const Triangles& triangles = hierarchy.mesh.triangles;
   static_assert(sizeof(hierarchy.children[0]) == 2 * sizeof(int));
   if (triangles_.rows() != triangles.rows() || children_.size() != hierarchy.children.size() ||
-      !same_ints(triangles.data(), triangles_.data(), triangles.size()) ||
-      !same_ints(reinterpret_cast<const int*>(hierarchy.children.data()),
-                 reinterpret_cast<const int*>(children_.data()), 2 * std::ptrdiff_t(children_.size()))) {
+      importance_.size() != hierarchy.importance.size() ||
+      !same_values(triangles.data(), triangles_.data(), triangles.size()) ||
+      !same_values(reinterpret_cast<const int*>(hierarchy.children.data()),
+                   reinterpret_cast<const int*>(children_.data()), 2 * std::ptrdiff_t(children_.size())) ||
+      !same_values(hierarchy.importance.data(), importance_.data(), importance_.size())) {
     plan_ = make_plan(hierarchy);
     triangles_ = hierarchy.mesh.triangles;
     children_ = hierarchy.children;
+    importance_ = hierarchy.importance;
     pending_states_.resize(plan_.slot_count);
   }
 
@@ -214,7 +223,6 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   {
     SubtreeBuffers& buffers = buffers_[omp_get_thread_num()];
     buffers.positions.resize(3 * size_t(plan_.max_subtree_vertices));
-    buffers.importance.resize(plan_.max_subtree_vertices);
     buffers.projections.resize(kWidthDirectionCount * size_t(plan_.max_subtree_vertices));
     buffers.planes.resize(kPlaneDoubles * size_t(plan_.max_subtree_triangles));
     buffers.stack.resize(plan_.max_stack_depth);
@@ -227,9 +235,8 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
         const int vertex = piece.vertices[i];
         Eigen::Map<Eigen::RowVector3d>(&buffers.positions[3 * i]) =
             (vertices.row(vertex) - normalization.centre.transpose()) / normalization.scale;
-        buffers.importance[i] = hierarchy.importance[vertex];
       }
-      kernels.planes(buffers.positions.data(), piece.triangles.data(), buffers.importance.data(), 0,
+      kernels.planes(buffers.positions.data(), piece.triangles.data(), piece.corner_importance.data(), 0,
                      static_cast<int>(piece.triangles.size() / 3), buffers.planes.data());
       kernels.projections(buffers.positions.data(), 0, local_count, buffers.projections.data());
       const LeafMeshView mesh = {buffers.positions.data(),    piece.triangles.data(),

@@ -22,9 +22,9 @@ constexpr int kPlaneDoubles = 8;
 
 struct LeafKernels {
   /// Planes (TrianglePlane's layout, kPlaneDoubles each) of triangles [begin, end) of
-  /// `triangles` (3 corners each) over `vertices` (3 doubles each), with `importance` per
-  /// vertex for the corner weights.
-  void (*planes)(const double* vertices, const int* triangles, const double* importance,
+  /// `triangles` (3 corners each) over `vertices` (3 doubles each). `corner_importance` has 3
+  /// per triangle: corner_importance_of() of its corners, in corner order.
+  void (*planes)(const double* vertices, const int* triangles, const double* corner_importance,
                  int begin, int end, double* planes);
   /// Projections of vertices [begin, end) on the 33 width directions into `projections`
   /// (33 floats per vertex).
@@ -48,6 +48,13 @@ namespace avx2_kernel {
 /// Usable only when avx2_leaf_kernels_built (the compiler could target AVX2).
 extern const LeafKernels leaf_kernels;
 extern const bool leaf_kernels_built;
+}
+
+/// The importance part of a corner's weight, 11/18 K_own + 7/36 (K_next + K_previous): the
+/// exact integral over the corner's cell of an importance linear over the triangle (SPEC §3),
+/// per sixth of the triangle's double area. Fixed for a hierarchy, so a refit computes it once.
+inline double corner_importance_of(double own, double next, double previous) {
+  return 11.0 / 18.0 * own + 7.0 / 36.0 * (next + previous);
 }
 
 /// The 33 width directions (directional_width.h), 3 doubles each.

@@ -28,7 +28,8 @@ const DirectionLanes& direction_lanes() {
 }
 
 // One triangle's plane, as planes() below computes four of them at a time.
-void plane_of(const double* vertices, const int* corner, const double* importance, double* plane) {
+void plane_of(const double* vertices, const int* corner, const double* corner_importance,
+              double* plane) {
   using Eigen::Vector3d;
   const Eigen::Map<const Vector3d> x0(vertices + 3 * corner[0]), x1(vertices + 3 * corner[1]),
       x2(vertices + 3 * corner[2]);
@@ -46,29 +47,24 @@ void plane_of(const double* vertices, const int* corner, const double* importanc
   plane[3] = 1.0;
   plane[4] = normal.dot((x0 + x1 + x2) / 3.0);
   const double sixth_area = double_area / 6.0;
-  for (int k = 0; k < 3; ++k) {
-    const double own = importance[corner[k]];
-    const double others = importance[corner[(k + 1) % 3]] + importance[corner[(k + 2) % 3]];
-    // Exact integral over the cell of an importance linear over t (SPEC §3).
-    plane[5 + k] = sixth_area * (11.0 / 18.0 * own + 7.0 / 36.0 * others);
-  }
+  for (int k = 0; k < 3; ++k) plane[5 + k] = sixth_area * corner_importance[k];
 }
 
 // Four triangles per step, lane by lane the arithmetic of plane_of (Eigen's cross product,
 // norm and dot product orders), so that the square root and the seven divisions of each go
 // four to an instruction.
-void planes(const double* vertices, const int* triangles, const double* importance, int begin,
-            int end, double* out) {
+void planes(const double* vertices, const int* triangles, const double* corner_importance,
+            int begin, int end, double* out) {
   using Quad = Eigen::Array4d;
   int t = begin;
   for (; t + 4 <= end; t += 4) {
     Quad x[3][3];  // corner, coordinate
-    Quad weight_own[3];
+    Quad importance[3];
     for (int lane = 0; lane < 4; ++lane) {
       const int* corner = triangles + 3 * (t + lane);
       for (int c = 0; c < 3; ++c) {
         for (int d = 0; d < 3; ++d) x[c][d][lane] = vertices[3 * corner[c] + d];
-        weight_own[c][lane] = importance[corner[c]];
+        importance[c][lane] = corner_importance[3 * (t + lane) + c];
       }
     }
     Quad e1[3], e2[3];
@@ -87,14 +83,11 @@ void planes(const double* vertices, const int* triangles, const double* importan
     const Quad offset = normal[0] * centroid[0] + normal[1] * centroid[1] + normal[2] * centroid[2];
     const Quad sixth_area = double_area / 6.0;
     Quad corner_weight[3];
-    for (int k = 0; k < 3; ++k) {
-      const Quad others = weight_own[(k + 1) % 3] + weight_own[(k + 2) % 3];
-      corner_weight[k] = sixth_area * (11.0 / 18.0 * weight_own[k] + 7.0 / 36.0 * others);
-    }
+    for (int k = 0; k < 3; ++k) corner_weight[k] = sixth_area * importance[k];
     for (int lane = 0; lane < 4; ++lane) {
       double* plane = out + kPlaneDoubles * (t + lane);
       if (!(double_area[lane] > 0.0)) {
-        plane_of(vertices, triangles + 3 * (t + lane), importance, plane);  // the degenerate case
+        plane_of(vertices, triangles + 3 * (t + lane), corner_importance + 3 * (t + lane), plane);
         continue;
       }
       plane[0] = normal[0][lane];
@@ -105,7 +98,9 @@ void planes(const double* vertices, const int* triangles, const double* importan
       for (int k = 0; k < 3; ++k) plane[5 + k] = corner_weight[k][lane];
     }
   }
-  for (; t < end; ++t) plane_of(vertices, triangles + 3 * t, importance, out + kPlaneDoubles * t);
+  for (; t < end; ++t) {
+    plane_of(vertices, triangles + 3 * t, corner_importance + 3 * t, out + kPlaneDoubles * t);
+  }
 }
 
 // Each projection is (x dx + y dy) + z dz in double (Eigen's order for a 3-vector dot

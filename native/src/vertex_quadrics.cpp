@@ -94,6 +94,15 @@ void triangle_planes(const TriangleMesh& mesh, const Eigen::VectorXd& importance
   static_assert(sizeof(TrianglePlane) == kPlaneDoubles * sizeof(double));
   const int m = static_cast<int>(mesh.triangles.rows());
   planes.resize(m);
+  std::vector<double> corner_importance(3 * size_t(m));
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < m; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      corner_importance[3 * t + k] =
+          corner_importance_of(importance[mesh.triangles(t, k)], importance[mesh.triangles(t, (k + 1) % 3)],
+                               importance[mesh.triangles(t, (k + 2) % 3)]);
+    }
+  }
   const auto kernel = leaf_kernels().planes;
 #pragma omp parallel
   {
@@ -102,7 +111,7 @@ void triangle_planes(const TriangleMesh& mesh, const Eigen::VectorXd& importance
     const int begin = static_cast<int>(int64_t(m) * thread / threads);
     const int end = static_cast<int>(int64_t(m) * (thread + 1) / threads);
     if (begin < end) {
-      kernel(mesh.vertices.data(), mesh.triangles.data(), importance.data(), begin, end,
+      kernel(mesh.vertices.data(), mesh.triangles.data(), corner_importance.data(), begin, end,
              &planes[0].normal[0]);
     }
   }

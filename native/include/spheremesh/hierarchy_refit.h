@@ -44,6 +44,7 @@ class HierarchyRefitter {
     std::vector<int> vertices;  // hierarchy vertex of each local vertex
     int leaf_count = 0;
     std::vector<int> triangles;  // 3 local vertices each
+    std::vector<double> corner_importance;  // 3 per triangle (corner_importance_of)
     std::vector<int> neighbour_offsets, neighbours, triangle_offsets, vertex_corners;
   };
   // The traversal: the forest cut into subtrees small enough to share between threads, each
@@ -77,14 +78,15 @@ class HierarchyRefitter {
   };
   // One thread's buffers for the subtree it evaluates, kept between refits.
   struct SubtreeBuffers {
-    std::vector<double> positions, importance, planes;
+    std::vector<double> positions, planes;
     std::vector<float> projections;
     std::vector<NodeState> stack;
   };
 
-  // Connectivity the cached parts were built for.
+  // Connectivity and importance the cached parts were built for.
   std::vector<std::array<int, 2>> children_;
   Triangles triangles_;
+  Eigen::VectorXd importance_;
   Plan plan_;
   std::vector<SubtreeBuffers> buffers_;    // per thread
   std::vector<NodeState> pending_states_;  // per plan slot
