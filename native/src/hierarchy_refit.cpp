@@ -46,6 +46,52 @@ void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices) {
   HierarchyRefitter().refit(hierarchy, vertices);
 }
 
+HierarchyRefitter::SubtreeMesh HierarchyRefitter::mesh_piece(const CollapseHierarchy& hierarchy,
+                                                              const MeshAdjacency& adjacency,
+                                                              const std::vector<int>& leaves,
+                                                              std::vector<int>& local_vertex,
+                                                              std::vector<int>& local_triangle) {
+  const Triangles& triangles = hierarchy.mesh.triangles;
+  SubtreeMesh piece;
+  piece.vertices = leaves;
+  piece.leaf_count = static_cast<int>(leaves.size());
+  for (int i = 0; i < piece.leaf_count; ++i) local_vertex[leaves[i]] = i;
+  piece.neighbour_offsets.push_back(0);
+  piece.triangle_offsets.push_back(0);
+  for (const int vertex : leaves) {
+    for (int k = adjacency.neighbour_offsets[vertex]; k < adjacency.neighbour_offsets[vertex + 1]; ++k) {
+      const int neighbour = adjacency.neighbours[k];
+      if (local_vertex[neighbour] < 0) {
+        local_vertex[neighbour] = static_cast<int>(piece.vertices.size());
+        piece.vertices.push_back(neighbour);
+      }
+      piece.neighbours.push_back(local_vertex[neighbour]);
+    }
+    for (int k = adjacency.triangle_offsets[vertex]; k < adjacency.triangle_offsets[vertex + 1]; ++k) {
+      const int t = adjacency.vertex_corners[k] / 3;
+      if (local_triangle[t] < 0) {
+        // Its corners are the leaf and two of its neighbours: all local already.
+        local_triangle[t] = static_cast<int>(piece.triangles.size() / 3);
+        for (int c = 0; c < 3; ++c) {
+          piece.triangles.push_back(local_vertex[triangles(t, c)]);
+          piece.corner_importance.push_back(corner_importance_of(
+              hierarchy.importance[triangles(t, c)], hierarchy.importance[triangles(t, (c + 1) % 3)],
+              hierarchy.importance[triangles(t, (c + 2) % 3)]));
+        }
+      }
+      piece.vertex_corners.push_back(3 * local_triangle[t] + adjacency.vertex_corners[k] % 3);
+    }
+    piece.neighbour_offsets.push_back(static_cast<int>(piece.neighbours.size()));
+    piece.triangle_offsets.push_back(static_cast<int>(piece.vertex_corners.size()));
+  }
+  // The scratch marks back to unset, for the next piece.
+  for (const int vertex : piece.vertices) local_vertex[vertex] = -1;
+  for (const int vertex : leaves)
+    for (int k = adjacency.triangle_offsets[vertex]; k < adjacency.triangle_offsets[vertex + 1]; ++k)
+      local_triangle[adjacency.vertex_corners[k] / 3] = -1;
+  return piece;
+}
+
 HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hierarchy) {
   const int leaf_count = hierarchy.leaf_count;
   const int node_count = hierarchy.node_count();
@@ -115,52 +161,15 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
 
   // Each subtree's piece of the mesh.
   const MeshAdjacency adjacency = mesh_adjacency(hierarchy.mesh);
-  const Triangles& triangles = hierarchy.mesh.triangles;
-  std::vector<int> local_vertex(leaf_count, -1), local_triangle(triangles.rows(), -1);
+  std::vector<int> local_vertex(leaf_count, -1), local_triangle(hierarchy.mesh.triangles.rows(), -1);
   for (size_t s = 0; s + 1 < plan.subtree_offsets.size(); ++s) {
-    SubtreeMesh& piece = plan.subtree_meshes.emplace_back();
+    std::vector<int> leaves;
     for (int k = plan.subtree_offsets[s]; k < plan.subtree_offsets[s + 1]; ++k) {
       const int entry = plan.post_order[k];
-      if (entry < 0 || entry >= leaf_count) continue;
-      local_vertex[entry] = static_cast<int>(piece.vertices.size());
-      piece.vertices.push_back(entry);
+      if (entry >= 0 && entry < leaf_count) leaves.push_back(entry);
     }
-    piece.leaf_count = static_cast<int>(piece.vertices.size());
-    piece.neighbour_offsets.push_back(0);
-    piece.triangle_offsets.push_back(0);
-    for (int i = 0; i < piece.leaf_count; ++i) {
-      const int vertex = piece.vertices[i];
-      for (int k = adjacency.neighbour_offsets[vertex]; k < adjacency.neighbour_offsets[vertex + 1]; ++k) {
-        const int neighbour = adjacency.neighbours[k];
-        if (local_vertex[neighbour] < 0) {
-          local_vertex[neighbour] = static_cast<int>(piece.vertices.size());
-          piece.vertices.push_back(neighbour);
-        }
-        piece.neighbours.push_back(local_vertex[neighbour]);
-      }
-      for (int k = adjacency.triangle_offsets[vertex]; k < adjacency.triangle_offsets[vertex + 1]; ++k) {
-        const int t = adjacency.vertex_corners[k] / 3;
-        if (local_triangle[t] < 0) {
-          // Its corners are the leaf and two of its neighbours: all local already.
-          local_triangle[t] = static_cast<int>(piece.triangles.size() / 3);
-          for (int c = 0; c < 3; ++c) piece.triangles.push_back(local_vertex[triangles(t, c)]);
-          for (int c = 0; c < 3; ++c) {
-            piece.corner_importance.push_back(corner_importance_of(
-                hierarchy.importance[triangles(t, c)], hierarchy.importance[triangles(t, (c + 1) % 3)],
-                hierarchy.importance[triangles(t, (c + 2) % 3)]));
-          }
-        }
-        piece.vertex_corners.push_back(3 * local_triangle[t] + adjacency.vertex_corners[k] % 3);
-      }
-      piece.neighbour_offsets.push_back(static_cast<int>(piece.neighbours.size()));
-      piece.triangle_offsets.push_back(static_cast<int>(piece.vertex_corners.size()));
-    }
-    for (const int vertex : piece.vertices) local_vertex[vertex] = -1;
-    for (int i = 0; i < piece.leaf_count; ++i) {
-      const int vertex = piece.vertices[i];
-      for (int k = adjacency.triangle_offsets[vertex]; k < adjacency.triangle_offsets[vertex + 1]; ++k)
-        local_triangle[adjacency.vertex_corners[k] / 3] = -1;
-    }
+    const SubtreeMesh& piece = plan.subtree_meshes.emplace_back(
+        mesh_piece(hierarchy, adjacency, leaves, local_vertex, local_triangle));
     plan.max_subtree_vertices = std::max(plan.max_subtree_vertices, static_cast<int>(piece.vertices.size()));
     plan.max_subtree_triangles = std::max(plan.max_subtree_triangles, static_cast<int>(piece.triangles.size() / 3));
   }

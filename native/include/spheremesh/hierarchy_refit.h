@@ -70,6 +70,11 @@ class HierarchyRefitter {
     int max_subtree_vertices = 0, max_subtree_triangles = 0;
   };
   static Plan make_plan(const CollapseHierarchy& hierarchy);
+  // The piece of a subtree with these leaves; local_vertex and local_triangle are scratch
+  // (#V and #F entries, all -1 before and after).
+  static SubtreeMesh mesh_piece(const CollapseHierarchy& hierarchy, const MeshAdjacency& adjacency,
+                                const std::vector<int>& leaves, std::vector<int>& local_vertex,
+                                std::vector<int>& local_triangle);
   // What a node hands to its parent (centre in normalised units).
   struct NodeState {
     SphereQuadric quadric;
