@@ -279,8 +279,8 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     merge_into(plan_.staged_at[w - leaf_count], true, state, pending_states_[plan_.slot[pair[1]]]);
   }
 
-  // 3. Into node order: sequential stores, independent loads. A leaf is its vertex, mapped to
-  //    the normalised units and back as the decimation does.
+  // Into node order: sequential stores, independent loads. A leaf is its vertex, mapped to
+  // the normalised units and back as the decimation does.
   Spheres& spheres = hierarchy.node_spheres;
   spheres.resize(hierarchy.node_count(), 4);
 #pragma omp parallel
