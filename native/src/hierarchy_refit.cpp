@@ -120,6 +120,9 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
     }
   }
   std::sort(plan.upper_nodes.begin(), plan.upper_nodes.end());  // ids grow with collapse order
+  // Largest first: the threads then run out of work at nearly the same time.
+  std::stable_sort(subtree_roots.begin(), subtree_roots.end(),
+                   [&](int a, int b) { return size[a] > size[b]; });
 
   // Post-order, larger child first: while the smaller one is evaluated, only the larger's
   // result waits, so the evaluation stack grows by one only where a subtree at least halves.
