@@ -26,8 +26,9 @@ namespace spheremesh {
 void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices);
 
 /// refit_hierarchy for repeated use (an interactive session): keeps what depends only on the
-/// hierarchy's connectivity (traversal plan, renumbered mesh) and its buffers between calls, so that
-/// refits after the first allocate almost nothing.
+/// hierarchy's connectivity, collapses and importance (the traversal plan and each subtree's
+/// piece of the mesh, rebuilt when any of them differs from the last call's) and its buffers,
+/// so that refits after the first allocate nothing. Runs on all OpenMP threads.
 class HierarchyRefitter {
  public:
   /// As refit_hierarchy(hierarchy, vertices).
