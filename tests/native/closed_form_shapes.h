@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "mesh_fixtures.h"
+#include "spheremesh/sphere_mesh.h"
 #include "spheremesh/triangle_mesh.h"
 
 namespace spheremesh::test_shapes {
@@ -64,6 +65,20 @@ inline double signed_volume(const TriangleMesh& mesh) {
     volume += a.dot(b.cross(c)) / 6.0;
   }
   return volume;
+}
+
+/// The slabs of an icosahedron of circumradius `centre_radius`, every sphere of radius
+/// `sphere_radius`: a hollow shell when the spheres are too small to fill it (the shape the
+/// decimation leaves on thick parts), whose union's boundary has an enclosed void inside.
+inline SphereMesh hollow_shell(double centre_radius, double sphere_radius) {
+  const TriangleMesh icosahedron = fixtures::icosphere(0, centre_radius);
+  SphereMesh shell;
+  shell.spheres.resize(icosahedron.vertices.rows(), 4);
+  shell.spheres.leftCols<3>() = icosahedron.vertices;
+  shell.spheres.col(3).setConstant(sphere_radius);
+  shell.edges.resize(0, 2);
+  shell.triangles = icosahedron.triangles;
+  return shell;
 }
 
 }  // namespace spheremesh::test_shapes

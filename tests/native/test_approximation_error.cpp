@@ -62,13 +62,7 @@ TEST(ApproximationError, IcosphereAgainstSmallerSphereIsRadiusGap) {
 // no one outside sees, is reported apart and not measured: the approximation is the filled
 // union, whose surface is within 0.2 of the sphere, while the void's walls are over 0.3 from it.
 TEST(ApproximationError, HollowShellIsMeasuredByItsOuterBoundary) {
-  const TriangleMesh icosahedron = fixtures::icosphere(0, 0.9);
-  SphereMesh shell;
-  shell.spheres.resize(icosahedron.vertices.rows(), 4);
-  shell.spheres.leftCols<3>() = icosahedron.vertices;
-  shell.spheres.col(3).setConstant(0.1);
-  shell.edges.resize(0, 2);
-  shell.triangles = icosahedron.triangles;
+  const SphereMesh shell = test_shapes::hollow_shell(0.9, 0.1);
   const ApproximationError error = measure_error(test_shapes::icosphere(4, 1.0), shell, kSampling);
   EXPECT_LT(error.max_approximation_to_input, 0.2);
   EXPECT_LT(error.max_input_to_approximation, 0.2);

@@ -102,13 +102,7 @@ TEST(BoundaryMesh, HausdorffToExactSurfaceWithinOneCell) {
 // outward normal pointing in, toward the void) must be marked, and no other. With one slab
 // removed, the void opens to the outside through a hole of many cells: nothing is enclosed.
 TEST(BoundaryMesh, MarksTheInsideOfAHollowShellAsAnEnclosedVoid) {
-  const TriangleMesh icosahedron = fixtures::icosphere(0);
-  SphereMesh shell;
-  shell.spheres.resize(icosahedron.vertices.rows(), 4);
-  shell.spheres.leftCols<3>() = icosahedron.vertices;
-  shell.spheres.col(3).setConstant(0.1);
-  shell.edges.resize(0, 2);
-  shell.triangles = icosahedron.triangles;
+  const SphereMesh shell = test_shapes::hollow_shell(1.0, 0.1);
   EXPECT_TRUE(boundary_mesh(shell, 48).on_enclosed_void.empty()) << "only marked when asked for";
   const BoundaryMesh boundary = boundary_mesh(shell, 48, true);
   const TriangleMesh& mesh = boundary.mesh;
