@@ -78,6 +78,18 @@ const LeafKernels& leaf_kernels() {
 
 namespace {
 
+// Calls range(begin, end) once per OpenMP thread, on contiguous parts of [0, n).
+template <typename Range>
+void for_thread_ranges(int n, const Range& range) {
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const int begin = static_cast<int>(int64_t(n) * thread / threads);
+    const int end = static_cast<int>(int64_t(n) * (thread + 1) / threads);
+    if (begin < end) range(begin, end);
+  }
+}
+
 LeafMeshView view_of(const TriangleMesh& mesh, const MeshAdjacency& adjacency) {
   return {mesh.vertices.data(),
           mesh.triangles.data(),
@@ -104,17 +116,10 @@ void triangle_planes(const TriangleMesh& mesh, const Eigen::VectorXd& importance
     }
   }
   const auto kernel = leaf_kernels().planes;
-#pragma omp parallel
-  {
-    // Contiguous ranges, one per thread.
-    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-    const int begin = static_cast<int>(int64_t(m) * thread / threads);
-    const int end = static_cast<int>(int64_t(m) * (thread + 1) / threads);
-    if (begin < end) {
-      kernel(mesh.vertices.data(), mesh.triangles.data(), corner_importance.data(), begin, end,
-             &planes[0].normal[0]);
-    }
-  }
+  for_thread_ranges(m, [&](int begin, int end) {
+    kernel(mesh.vertices.data(), mesh.triangles.data(), corner_importance.data(), begin, end,
+           &planes[0].normal[0]);
+  });
 }
 
 SphereQuadric vertex_quadric(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
@@ -140,14 +145,9 @@ void width_projections(const Vertices& vertices, WidthProjections& projections) 
   const int n = static_cast<int>(vertices.rows());
   projections.resize(n);
   const auto kernel = leaf_kernels().projections;
-#pragma omp parallel
-  {
-    // Contiguous ranges, one per thread.
-    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-    const int begin = static_cast<int>(int64_t(n) * thread / threads);
-    const int end = static_cast<int>(int64_t(n) * (thread + 1) / threads);
-    kernel(vertices.data(), begin, end, projections.empty() ? nullptr : projections[0].data());
-  }
+  for_thread_ranges(n, [&](int begin, int end) {
+    kernel(vertices.data(), begin, end, projections[0].data());
+  });
 }
 
 WidthIntervals vertex_width(const TriangleMesh& mesh, const MeshAdjacency& adjacency,

@@ -8,7 +8,6 @@
 #include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_quadric.h"
 #include "spheremesh/triangle_mesh.h"
-#include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {
 
