@@ -92,12 +92,22 @@ HierarchyRefitter::SubtreeMesh HierarchyRefitter::mesh_piece(const CollapseHiera
   return piece;
 }
 
+HierarchyRefitter::HierarchyRefitter() = default;
+HierarchyRefitter::~HierarchyRefitter() = default;
+HierarchyRefitter::HierarchyRefitter(const HierarchyRefitter&) = default;
+HierarchyRefitter::HierarchyRefitter(HierarchyRefitter&&) noexcept = default;
+HierarchyRefitter& HierarchyRefitter::operator=(const HierarchyRefitter&) = default;
+HierarchyRefitter& HierarchyRefitter::operator=(HierarchyRefitter&&) noexcept = default;
+
 HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hierarchy) {
   const int leaf_count = hierarchy.leaf_count;
   const int node_count = hierarchy.node_count();
   auto child = [&](int node, int which) { return hierarchy.children[node - leaf_count][which]; };
-  std::vector<int> size(node_count, 1);  // nodes in the subtree
-  for (int w = leaf_count; w < node_count; ++w) size[w] = 1 + size[child(w, 0)] + size[child(w, 1)];
+  std::vector<int> size(node_count, 1), height(node_count, 0);  // nodes in the subtree, levels below
+  for (int w = leaf_count; w < node_count; ++w) {
+    size[w] = 1 + size[child(w, 0)] + size[child(w, 1)];
+    height[w] = 1 + std::max(height[child(w, 0)], height[child(w, 1)]);
+  }
   const int max_subtree = std::max(kMinSubtreeNodes, node_count / kSubtreesPerForest);
 
   Plan plan;
@@ -127,21 +137,16 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
   // Post-order, larger child first: while the smaller one is evaluated, only the larger's
   // result waits, so the evaluation stack grows by one only where a subtree at least halves.
   std::vector<std::pair<int, bool>> to_visit;  // node, children already listed
-  int leaves_listed = 0;
   for (const int root : subtree_roots) {
     plan.slot[root] = plan.slot_count++;
-    plan.subtree_first_merge.push_back(static_cast<int>(plan.post_order.size()) - leaves_listed);
     to_visit.push_back({root, false});
     int depth = 0;
     while (!to_visit.empty()) {
       const auto [node, expanded] = to_visit.back();
       to_visit.pop_back();
       if (node < leaf_count || expanded) {
-        // Which child comes first is known here: the larger, pushed last.
-        const bool swapped = node >= leaf_count && size[child(node, 1)] > size[child(node, 0)];
-        plan.post_order.push_back(swapped ? ~node : node);
+        plan.post_order.push_back(node);
         depth += node < leaf_count ? 1 : -1;  // a merge takes two pending states, leaves one
-        if (node < leaf_count) ++leaves_listed;
         plan.max_stack_depth = std::max(plan.max_stack_depth, depth);
         continue;
       }
@@ -154,28 +159,53 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
     plan.subtree_offsets.push_back(static_cast<int>(plan.post_order.size()));
   }
   for (const int node : plan.upper_nodes) plan.slot[node] = plan.slot_count++;
-  plan.staged_at.assign(hierarchy.collapse_count(), -1);
-  int merges_listed = 0;
-  for (const int entry : plan.post_order) {
-    if (entry >= 0 && entry < leaf_count) continue;
-    plan.staged_at[(entry < 0 ? ~entry : entry) - leaf_count] = merges_listed++;
-  }
-  for (const int node : plan.upper_nodes) plan.staged_at[node - leaf_count] = merges_listed++;
 
-  // Each subtree's piece of the mesh.
+  // Each subtree's slots, its piece of the mesh, and the staging rows.
+  plan.staged_at.assign(hierarchy.collapse_count(), -1);
   const MeshAdjacency adjacency = mesh_adjacency(hierarchy.mesh);
   std::vector<int> local_vertex(leaf_count, -1), local_triangle(hierarchy.mesh.triangles.rows(), -1);
+  std::vector<int> centre_ref(node_count);  // a leaf's local vertex or a merge's ~slot
   for (size_t s = 0; s + 1 < plan.subtree_offsets.size(); ++s) {
-    std::vector<int> leaves;
+    std::vector<int> leaves, merges;
     for (int k = plan.subtree_offsets[s]; k < plan.subtree_offsets[s + 1]; ++k) {
-      const int entry = plan.post_order[k];
-      if (entry >= 0 && entry < leaf_count) leaves.push_back(entry);
+      const int node = plan.post_order[k];
+      if (node < leaf_count) {
+        centre_ref[node] = static_cast<int>(leaves.size());
+        leaves.push_back(node);
+      } else {
+        merges.push_back(node);
+      }
     }
+    std::vector<int> height_first_slot;  // per height: its first slot, then one past its last
+    for (const int node : merges) {
+      if (static_cast<int>(height_first_slot.size()) <= height[node]) height_first_slot.resize(height[node] + 1, 0);
+      ++height_first_slot[height[node]];  // counts first
+    }
+    int slots = 0;
+    for (int& first : height_first_slot) {
+      const int count = first;
+      first = slots;
+      slots += (count + 3) / 4 * 4;
+    }
+    SubtreeFits& fits = plan.subtree_fits.emplace_back();
+    fits.slot_children.assign(slots, {kPadding, kPadding});
+    for (const int node : merges) {
+      const int slot = height_first_slot[height[node]]++;
+      fits.merge_slots.push_back(slot);
+      centre_ref[node] = ~slot;
+      fits.slot_children[slot] = {centre_ref[child(node, 0)], centre_ref[child(node, 1)]};
+      plan.staged_at[node - leaf_count] = plan.staged_count + slot;
+    }
+    plan.subtree_first_stage.push_back(plan.staged_count);
+    plan.staged_count += slots;
+    plan.max_subtree_slots = std::max(plan.max_subtree_slots, slots);
+
     const SubtreeMesh& piece = plan.subtree_meshes.emplace_back(
         mesh_piece(hierarchy, adjacency, leaves, local_vertex, local_triangle));
     plan.max_subtree_vertices = std::max(plan.max_subtree_vertices, static_cast<int>(piece.vertices.size()));
     plan.max_subtree_triangles = std::max(plan.max_subtree_triangles, static_cast<int>(piece.triangles.size() / 3));
   }
+  for (const int node : plan.upper_nodes) plan.staged_at[node - leaf_count] = plan.staged_count++;
   return plan;
 }
 
@@ -207,26 +237,14 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   // bit for bit. Spheres go out in input units by the decimation's arithmetic.
   const LeafKernels& kernels = leaf_kernels();
   const double point_pull = hierarchy.options.point_pull;
-  staged_.resize(hierarchy.collapse_count(), 4);
-  auto stage_sphere = [&](int at, const Eigen::Vector3d& centre, double radius) {
-    const Eigen::Vector3d c = centre * normalization.scale + normalization.centre;
+  staged_.resize(plan_.staged_count, 4);
+  auto stage_sphere = [&](int at, const double* centre, double radius) {
+    const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(centre) * normalization.scale + normalization.centre;
     double* row = staged_.row(at).data();
     row[0] = c.x();
     row[1] = c.y();
     row[2] = c.z();
     row[3] = radius * normalization.scale;
-  };
-  // Merges `second` into `first` as a node staged at `at`; first_is_u: `first` is its
-  // children[k][0] (the fit's u).
-  auto merge_into = [&](int at, bool first_is_u, NodeState& first, const NodeState& second) {
-    const Eigen::Vector3d centre_u = first_is_u ? first.centre : second.centre;
-    const Eigen::Vector3d centre_v = first_is_u ? second.centre : first.centre;
-    first.quadric += second.quadric;  // a sum of two: the same bits in either order
-    const double width = kernels.merge_intervals(first.widths.low.data(), first.widths.high.data(),
-                                                 second.widths.low.data(), second.widths.high.data());
-    const SphereFit fit = fit_sphere(first.quadric, kRadiusBoundFactor * width, centre_u, centre_v);
-    first.centre = fit.sphere.head<3>();
-    stage_sphere(at, first.centre, fit.sphere[3]);
   };
 
   const int subtree_count = static_cast<int>(plan_.subtree_offsets.size()) - 1;
@@ -238,10 +256,13 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     buffers.projections.resize(kWidthDirectionCount * size_t(plan_.max_subtree_vertices));
     buffers.planes.resize(kPlaneDoubles * size_t(plan_.max_subtree_triangles));
     buffers.stack.resize(plan_.max_stack_depth);
+    buffers.fits.resize(plan_.max_subtree_slots / 4);
+    buffers.slot_centres.resize(3 * size_t(plan_.max_subtree_slots));
     std::vector<NodeState>& stack = buffers.stack;
 #pragma omp for schedule(dynamic, 1)
     for (int s = 0; s < subtree_count; ++s) {
       const SubtreeMesh& piece = plan_.subtree_meshes[s];
+      const SubtreeFits& fits = plan_.subtree_fits[s];
       const int local_count = static_cast<int>(piece.vertices.size());
       for (int i = 0; i < local_count; ++i) {
         const int vertex = piece.vertices[i];
@@ -255,31 +276,98 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
                                  piece.neighbour_offsets.data(), piece.neighbours.data(),
                                  piece.triangle_offsets.data(),  piece.vertex_corners.data()};
 
-      // Leaves come in local order, merges in staging order.
-      int depth = 0, leaf = 0, merge = plan_.subtree_first_merge[s];
+      // Quadrics and widths in post-order (leaves in local order): each merge leaves its
+      // quadric and radius bound in its slot's lane.
+      int depth = 0, leaf = 0, merge = 0;
       for (int k = plan_.subtree_offsets[s]; k < plan_.subtree_offsets[s + 1]; ++k) {
-        const int entry = plan_.post_order[k];
-        if (entry >= 0 && entry < leaf_count) {
+        if (plan_.post_order[k] < leaf_count) {
           NodeState& state = stack[depth++];
           kernels.cell_quadric(mesh, buffers.planes.data(), point_pull, leaf, state.quadric.a);
           kernels.cell_intervals(mesh, buffers.projections.data(), leaf, state.widths.low.data(),
                                  state.widths.high.data());
-          state.centre = Eigen::Map<const Eigen::Vector3d>(&buffers.positions[3 * leaf]);
           ++leaf;
-        } else {
-          --depth;
-          merge_into(merge++, entry >= 0, stack[depth - 1], stack[depth]);
+          continue;
+        }
+        --depth;
+        NodeState& first = stack[depth - 1];
+        const NodeState& second = stack[depth];
+        first.quadric += second.quadric;  // a sum of two: the same bits in either order
+        const double width = kernels.merge_intervals(first.widths.low.data(), first.widths.high.data(),
+                                                     second.widths.low.data(), second.widths.high.data());
+        const int slot = fits.merge_slots[merge++];
+        FitLanes& lanes = buffers.fits[slot / 4];
+        const int lane = slot % 4;
+        for (int m = 0; m < 10; ++m) lanes.a[m][lane] = first.quadric.a[m];
+        for (int m = 0; m < 4; ++m) lanes.b[m][lane] = first.quadric.b[m];
+        lanes.c[lane] = first.quadric.c;
+        lanes.max_radius[lane] = kRadiusBoundFactor * width;
+      }
+
+      // The fits, four slots at a time, lower heights first.
+      auto centre_of = [&](int ref) {
+        return ref >= 0 ? &buffers.positions[3 * ref] : &buffers.slot_centres[3 * size_t(~ref)];
+      };
+      const int slot_count = static_cast<int>(fits.slot_children.size());
+      const int first_stage = plan_.subtree_first_stage[s];
+      for (int group = 0; group < slot_count / 4; ++group) {
+        FitLanes& lanes = buffers.fits[group];
+        for (int lane = 0; lane < 4; ++lane) {
+          const std::array<int, 2>& children = fits.slot_children[4 * group + lane];
+          // A padding lane repeats lane 0 (never padding: each height starts a group).
+          const int from = children[0] == kPadding ? 0 : lane;
+          const std::array<int, 2>& source = fits.slot_children[4 * group + from];
+          const double* u = centre_of(source[0]);
+          const double* v = centre_of(source[1]);
+          for (int e = 0; e < 3; ++e) {
+            lanes.u[e][lane] = u[e];
+            lanes.v[e][lane] = v[e];
+          }
+          if (from == lane) continue;
+          for (int m = 0; m < 10; ++m) lanes.a[m][lane] = lanes.a[m][0];
+          for (int m = 0; m < 4; ++m) lanes.b[m][lane] = lanes.b[m][0];
+          lanes.c[lane] = lanes.c[0];
+          lanes.max_radius[lane] = lanes.max_radius[0];
+        }
+        double spheres[16];
+        const int settled = kernels.fit_spheres(lanes, spheres);
+        for (int lane = 0; lane < 4; ++lane) {
+          const int slot = 4 * group + lane;
+          if (fits.slot_children[slot][0] == kPadding) continue;
+          double* sphere = spheres + 4 * lane;
+          if (!(settled >> lane & 1)) {
+            SphereQuadric quadric;
+            for (int m = 0; m < 10; ++m) quadric.a[m] = lanes.a[m][lane];
+            for (int m = 0; m < 4; ++m) quadric.b[m] = lanes.b[m][lane];
+            quadric.c = lanes.c[lane];
+            const Eigen::Vector3d u(lanes.u[0][lane], lanes.u[1][lane], lanes.u[2][lane]);
+            const Eigen::Vector3d v(lanes.v[0][lane], lanes.v[1][lane], lanes.v[2][lane]);
+            Eigen::Map<Eigen::Vector4d> fitted(sphere);
+            fitted = fit_sphere(quadric, lanes.max_radius[lane], u, v).sphere;
+          }
+          std::copy(sphere, sphere + 3, &buffers.slot_centres[3 * size_t(slot)]);
+          stage_sphere(first_stage + slot, sphere, sphere[3]);
         }
       }
       const int root = plan_.post_order[plan_.subtree_offsets[s + 1] - 1];
-      pending_states_[plan_.slot[root < 0 ? ~root : root]] = stack[0];
+      NodeState& root_state = pending_states_[plan_.slot[root]];
+      root_state = stack[0];
+      root_state.centre = Eigen::Map<const Eigen::Vector3d>(
+          centre_of(root < leaf_count ? 0 : ~fits.merge_slots.back()));
     }
   }
   for (const int w : plan_.upper_nodes) {
     const std::array<int, 2>& pair = hierarchy.children[w - leaf_count];
     NodeState& state = pending_states_[plan_.slot[w]];
-    state = pending_states_[plan_.slot[pair[0]]];
-    merge_into(plan_.staged_at[w - leaf_count], true, state, pending_states_[plan_.slot[pair[1]]]);
+    const NodeState& u = pending_states_[plan_.slot[pair[0]]];
+    const NodeState& v = pending_states_[plan_.slot[pair[1]]];
+    state.quadric = u.quadric;
+    state.quadric += v.quadric;
+    state.widths = u.widths;
+    const double width = kernels.merge_intervals(state.widths.low.data(), state.widths.high.data(),
+                                                 v.widths.low.data(), v.widths.high.data());
+    const SphereFit fit = fit_sphere(state.quadric, kRadiusBoundFactor * width, u.centre, v.centre);
+    state.centre = fit.sphere.head<3>();
+    stage_sphere(plan_.staged_at[w - leaf_count], state.centre.data(), fit.sphere[3]);
   }
 
   // Into node order: sequential stores, independent loads. A leaf is its vertex, mapped to

@@ -5,6 +5,8 @@
 // without FMA contraction, so the two give the same bits and the decimation and a refit agree
 // whichever one runs. Private to the library.
 
+#include "sphere_fit_conditioning.h"
+
 namespace spheremesh {
 
 /// A triangle mesh and its vertex adjacency (MeshAdjacency's arrays), read-only.
@@ -19,6 +21,13 @@ struct LeafMeshView {
 
 /// Per triangle (TrianglePlane's layout): n0 n1 n2 1, offset n . centroid, 3 corner weights.
 constexpr int kPlaneDoubles = 8;
+
+/// Four independent fit_sphere() problems side by side: lane k of every array is problem k.
+struct alignas(32) FitLanes {
+  double a[10][4], b[4][4], c[4];  // SphereQuadric's
+  double max_radius[4];
+  double u[3][4], v[3][4];  // the merged pair's centres
+};
 
 struct LeafKernels {
   /// Planes (TrianglePlane's layout, kPlaneDoubles each) of triangles [begin, end) of
@@ -39,6 +48,11 @@ struct LeafKernels {
   /// The SQEM of vertex i's cell: 15 doubles in SphereQuadric's order (a, b, c).
   void (*cell_quadric)(const LeafMeshView& mesh, const double* planes, double point_pull, int i,
                        double* quadric);
+  /// fit_sphere() of the four lanes where its answer is the free optimum or the optimum with
+  /// the radius clamped to a bound (nearly all merges): spheres[4 k .. 4 k + 3] = lane k's
+  /// x y z r, bit for bit. Returns the mask of the lanes it settled (bit k for lane k); the
+  /// others need fit_sphere() itself.
+  int (*fit_spheres)(const FitLanes& lanes, double* spheres);
 };
 
 namespace baseline_kernel {

@@ -214,7 +214,89 @@ void cell_quadric(const LeafMeshView& mesh, const double* planes, double point_p
   quadric[14] = c;
 }
 
+// fit_sphere() (sphere_fit.cpp) four lanes at a time on its two common paths, with its
+// operations in its order: LDL^T of A, the free solve, the plausibility test, and with r
+// clamped to the violated bound the solve with A's leading 3 x 3 factor. A lane whose pivot or
+// test fails is left to fit_sphere().
+int fit_spheres(const FitLanes& in, double* spheres) {
+  using Lane = Eigen::Array4d;
+  using Mask = Eigen::Array<bool, 4, 1>;
+  auto load = [](const double* lanes) { return Lane(Eigen::Map<const Lane>(lanes)); };
+  Lane m[4][4];
+  for (int i = 0, k = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j, ++k) m[i][j] = m[j][i] = load(in.a[k]);
+  const Lane b[4] = {load(in.b[0]), load(in.b[1]), load(in.b[2]), load(in.b[3])};
+  const Lane given_radius = load(in.max_radius);
+  const Lane max_radius = (given_radius > 0.0).select(given_radius, Lane::Zero());  // std::max(0, r)
+
+  Lane l[4][4], d[4], inverse_d[4];
+  Mask factored = Mask::Constant(true);
+  for (int j = 0; j < 4; ++j) {
+    Lane pivot = m[j][j];
+    for (int k = 0; k < j; ++k) pivot -= l[j][k] * l[j][k] * d[k];
+    factored = factored && (pivot > kFitRelativePivot * m[j][j]);
+    d[j] = pivot;
+    inverse_d[j] = 1.0 / pivot;
+    for (int i = j + 1; i < 4; ++i) {
+      Lane s = m[i][j];
+      for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k] * d[k];
+      l[i][j] = s * inverse_d[j];
+    }
+  }
+  auto solve = [&](int size, const Lane* rhs, Lane* x) {
+    Lane y[4];
+    for (int i = 0; i < size; ++i) {
+      Lane s = rhs[i];
+      for (int k = 0; k < i; ++k) s -= l[i][k] * y[k];
+      y[i] = s;
+    }
+    for (int i = size - 1; i >= 0; --i) {
+      Lane s = y[i] * inverse_d[i];
+      for (int k = i + 1; k < size; ++k) s -= l[k][i] * x[k];
+      x[i] = s;
+    }
+  };
+
+  Lane middle[3], offset[3];
+  for (int e = 0; e < 3; ++e) {
+    const Lane u = load(in.u[e]), v = load(in.v[e]);
+    middle[e] = 0.5 * (u + v);
+    offset[e] = v - u;
+  }
+  const Lane span = (offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]).sqrt();
+  const Lane reach = kFitMaxRelativeReach * (span + max_radius) + 1e-300;
+  auto plausible = [&](const Lane* centre) -> Mask {
+    const Lane dx = centre[0] - middle[0], dy = centre[1] - middle[1], dz = centre[2] - middle[2];
+    return dx * dx + dy * dy + dz * dz <= reach * reach;
+  };
+
+  Lane free[4];
+  solve(4, b, free);
+  const Mask free_found = factored && plausible(free);
+  const Mask inside = free[3] >= 0.0 && free[3] <= max_radius;
+  const Lane bound = (free[3] < 0.0).select(Lane::Zero(), max_radius);
+  const Lane rhs[3] = {b[0] - m[0][3] * bound, b[1] - m[1][3] * bound, b[2] - m[2][3] * bound};
+  Lane clamped[3];
+  solve(3, rhs, clamped);
+  const Mask clamped_found = free_found && !inside && plausible(clamped);
+
+  int settled = 0;
+  for (int lane = 0; lane < 4; ++lane) {
+    double* sphere = spheres + 4 * lane;
+    if (free_found[lane] && inside[lane]) {
+      for (int e = 0; e < 4; ++e) sphere[e] = free[e][lane];
+    } else if (clamped_found[lane]) {
+      for (int e = 0; e < 3; ++e) sphere[e] = clamped[e][lane];
+      sphere[3] = bound[lane];
+    } else {
+      continue;
+    }
+    settled |= 1 << lane;
+  }
+  return settled;
+}
+
 }  // namespace
 
 const LeafKernels leaf_kernels = {&planes, &projections, &cell_intervals, &merge_intervals,
-                                  &cell_quadric};
+                                  &cell_quadric, &fit_spheres};

@@ -4,15 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "sphere_fit_conditioning.h"
+
 namespace spheremesh {
 namespace {
-
-// A Cholesky pivot below this fraction of its diagonal entry counts as singular: relative, so
-// the test means the same for a model in millimetres or in kilometres (SPEC §4.3).
-constexpr double kRelativePivot = 1e-9;
-// A "solution" farther than this many times the problem's own size from the merged pair is the
-// mark of a nearly free direction (a tube's axis) rather than a real optimum.
-constexpr double kMaxRelativeReach = 100.0;
 
 // LDL^T of a small symmetric positive semi-definite m without pivoting (no square roots, one
 // division per pivot: this runs for every pair the decimation scores); false when a pivot is
@@ -31,7 +26,7 @@ bool factor(const double (&m)[N][N], Ldlt<N>& f) {
   for (int j = 0; j < N; ++j) {
     double pivot = m[j][j];
     for (int k = 0; k < j; ++k) pivot -= f.l[j][k] * f.l[j][k] * d[k];
-    if (!(pivot > kRelativePivot * m[j][j])) return false;
+    if (!(pivot > kFitRelativePivot * m[j][j])) return false;
     d[j] = pivot;
     f.inverse_d[j] = 1.0 / pivot;
     for (int i = j + 1; i < N; ++i) {
@@ -134,7 +129,7 @@ SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eige
   double a[4][4];
   unpack(quadric, a);
   const Eigen::Vector3d middle = 0.5 * (u + v);
-  const double reach = kMaxRelativeReach * ((v - u).norm() + max_radius) + 1e-300;
+  const double reach = kFitMaxRelativeReach * ((v - u).norm() + max_radius) + 1e-300;
   auto plausible = [&](const double* centre) {
     return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).squaredNorm() <= reach * reach;
   };

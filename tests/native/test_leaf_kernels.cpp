@@ -9,6 +9,7 @@
 #include "leaf_kernels.h"
 #include "mesh_fixtures.h"
 #include "spheremesh/mesh_adjacency.h"
+#include "spheremesh/sphere_fit.h"
 #include "spheremesh/vertex_quadrics.h"
 
 using namespace spheremesh;
@@ -156,5 +157,72 @@ TEST(LeafKernels, Avx2BuildGivesTheBaselineBits) {
     const double width_avx2 = avx2.merge_intervals(low[1], high[1], other_low, other_high);
     ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
     ASSERT_EQ(width_base, width_avx2) << i;
+  }
+}
+
+// Four lanes at a time, the same spheres as fit_sphere() wherever the kernel settles a lane:
+// regions of spheres (free optimum), too small a bound (r clamped to it), inward normals (r
+// clamped to 0), and flat regions, which fit_sphere() leaves to its segment fallback.
+TEST(LeafKernels, FitSpheresGivesFitSphereBits) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), positive(0.2, 2.0);
+  std::normal_distribution<double> normal;
+  enum Kind { kRegion, kTightBound, kInward, kFlat };
+  struct Problem {
+    SphereQuadric quadric;
+    double max_radius;
+    Eigen::Vector3d u, v;
+    Kind kind;
+  };
+  auto problem = [&](Kind kind) {
+    const Eigen::Vector3d centre(unit(random), unit(random), unit(random));
+    const double radius = positive(random);
+    Problem p{SphereQuadric(), kind == kTightBound ? 0.5 * radius : 2.0 * radius + 1.0,
+              centre + 0.3 * Eigen::Vector3d(unit(random), unit(random), unit(random)),
+              centre + 0.3 * Eigen::Vector3d(unit(random), unit(random), unit(random)), kind};
+    const Eigen::Vector3d flat_normal = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+    for (int k = 0; k < 12; ++k) {
+      Eigen::Vector3d n = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+      if (kind == kFlat) n = flat_normal;
+      const Eigen::Vector3d point = kind == kFlat ? centre : Eigen::Vector3d(centre + radius * n);
+      p.quadric += SphereQuadric::from_plane(point, kind == kInward ? Eigen::Vector3d(-n) : n, positive(random));
+    }
+    return p;
+  };
+  std::vector<const LeafKernels*> builds = {&baseline_kernel::leaf_kernels};
+  if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) builds.push_back(&avx2_kernel::leaf_kernels);
+  for (const LeafKernels* kernels : builds) {
+    int settled_by_kind[4] = {0, 0, 0, 0}, lanes_by_kind[4] = {0, 0, 0, 0};
+    for (int batch = 0; batch < 400; ++batch) {
+      Problem problems[4];
+      FitLanes lanes;
+      for (int lane = 0; lane < 4; ++lane) {
+        const Problem& p = problems[lane] = problem(static_cast<Kind>((batch + lane) % 4));
+        for (int k = 0; k < 10; ++k) lanes.a[k][lane] = p.quadric.a[k];
+        for (int k = 0; k < 4; ++k) lanes.b[k][lane] = p.quadric.b[k];
+        lanes.c[lane] = p.quadric.c;
+        lanes.max_radius[lane] = p.max_radius;
+        for (int e = 0; e < 3; ++e) {
+          lanes.u[e][lane] = p.u[e];
+          lanes.v[e][lane] = p.v[e];
+        }
+      }
+      double spheres[16];
+      const int settled = kernels->fit_spheres(lanes, spheres);
+      for (int lane = 0; lane < 4; ++lane) {
+        const Problem& p = problems[lane];
+        ++lanes_by_kind[p.kind];
+        if (!(settled >> lane & 1)) continue;
+        ++settled_by_kind[p.kind];
+        const Eigen::Vector4d expected = fit_sphere(p.quadric, p.max_radius, p.u, p.v).sphere;
+        ASSERT_EQ(std::memcmp(expected.data(), spheres + 4 * lane, 4 * sizeof(double)), 0)
+            << "batch " << batch << " lane " << lane << " kind " << p.kind;
+      }
+    }
+    // Every kind but the flat one is settled: the kernel takes the paths it claims.
+    EXPECT_EQ(settled_by_kind[kRegion], lanes_by_kind[kRegion]);
+    EXPECT_EQ(settled_by_kind[kTightBound], lanes_by_kind[kTightBound]);
+    EXPECT_EQ(settled_by_kind[kInward], lanes_by_kind[kInward]);
+    EXPECT_EQ(settled_by_kind[kFlat], 0);
   }
 }

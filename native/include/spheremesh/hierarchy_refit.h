@@ -1,6 +1,7 @@
 #pragma once
 // Refit of a recorded hierarchy to a deformed mesh (paper §5, SPEC §8): same connectivity, new
 // positions; every node's sphere recomputed bottom-up without re-decimating.
+#include <array>
 #include <vector>
 
 #include "spheremesh/collapse_hierarchy.h"
@@ -10,6 +11,8 @@
 #include "spheremesh/triangle_mesh.h"
 
 namespace spheremesh {
+
+struct FitLanes;  // four fits side by side (the library's private leaf_kernels.h)
 
 /// Moves `hierarchy` onto `vertices` (#V x 3, input units, #V = hierarchy.leaf_count, same
 /// order and connectivity as hierarchy.mesh) and recomputes every node sphere:
@@ -30,6 +33,13 @@ void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices);
 /// so that refits after the first allocate nothing. Runs on all OpenMP threads.
 class HierarchyRefitter {
  public:
+  // Defined where FitLanes is complete.
+  HierarchyRefitter();
+  ~HierarchyRefitter();
+  HierarchyRefitter(const HierarchyRefitter&);
+  HierarchyRefitter(HierarchyRefitter&&) noexcept;
+  HierarchyRefitter& operator=(const HierarchyRefitter&);
+  HierarchyRefitter& operator=(HierarchyRefitter&&) noexcept;
   /// As refit_hierarchy(hierarchy, vertices).
   void refit(CollapseHierarchy& hierarchy, const Vertices& vertices);
 
@@ -47,27 +57,39 @@ class HierarchyRefitter {
     std::vector<double> corner_importance;  // 3 per triangle (corner_importance_of)
     std::vector<int> neighbour_offsets, neighbours, triangle_offsets, vertex_corners;
   };
+  // A subtree's fits are made after its quadrics and widths, four at a time (LeafKernels::
+  // fit_spheres), in slots ordered by height above the leaves: a slot's children are in lower
+  // heights, whose fits are done. Each height's slots start a new group of four; the slots
+  // left over at its end are padding.
+  struct SubtreeFits {
+    std::vector<int> merge_slots;  // per merge of the subtree, in post-order: its slot
+    // Per slot: its node's children (u = children[k][0], v = children[k][1]) as centres: a
+    // leaf as its local vertex, a merge as ~slot; a padding slot as {kPadding, kPadding}.
+    std::vector<std::array<int, 2>> slot_children;
+  };
+  static constexpr int kPadding = 1 << 30;
   // The traversal: the forest cut into subtrees small enough to share between threads, each
   // listed in post-order with its larger child first (so a subtree of n leaves needs a stack
   // of at most log2(n) + 1 pending nodes), and the few nodes above them.
   struct Plan {
-    // The subtrees' nodes, subtree after subtree: a leaf as its id; a merge as its id when its
-    // first evaluated child is children[k][0], as ~id (negative) when it is children[k][1].
+    // The subtrees' nodes, subtree after subtree, by id.
     std::vector<int> post_order;
     std::vector<int> subtree_offsets;  // subtree s: post_order[offsets[s] .. offsets[s + 1])
-    std::vector<int> subtree_first_merge;  // staging row of subtree s's first merge
+    std::vector<int> subtree_first_stage;  // staging row of subtree s's slot 0
     std::vector<SubtreeMesh> subtree_meshes;
+    std::vector<SubtreeFits> subtree_fits;
     std::vector<int> upper_nodes;   // nodes above the subtrees, children before parents
     std::vector<int> slot;          // per node: its pending state among subtree roots and
                                     // upper nodes (the subtree's last node is its root), else -1
     int slot_count = 0;
-    // Per collapse k: the row where node leaf_count + k's sphere is staged (merges in traversal
-    // order, upper nodes after them). Spheres are written in traversal order and gathered into
-    // node order in one pass: written straight into node order, the scattered stores cost a
-    // third of the refit. (Leaves are written from the positions, in order.)
+    // Per collapse k: the row where node leaf_count + k's sphere is staged (a subtree's slots
+    // in order, subtree after subtree, then the upper nodes). Spheres are written in slot
+    // order and gathered into node order in one pass: written straight into node order, the
+    // scattered stores cost a third of the refit. (Leaves are written from the positions.)
     std::vector<int> staged_at;
+    int staged_count = 0;
     int max_stack_depth = 0;        // of any subtree's post-order evaluation
-    int max_subtree_vertices = 0, max_subtree_triangles = 0;
+    int max_subtree_vertices = 0, max_subtree_triangles = 0, max_subtree_slots = 0;
   };
   static Plan make_plan(const CollapseHierarchy& hierarchy);
   // The piece of a subtree with these leaves; local_vertex and local_triangle are scratch
@@ -75,7 +97,8 @@ class HierarchyRefitter {
   static SubtreeMesh mesh_piece(const CollapseHierarchy& hierarchy, const MeshAdjacency& adjacency,
                                 const std::vector<int>& leaves, std::vector<int>& local_vertex,
                                 std::vector<int>& local_triangle);
-  // What a node hands to its parent (centre in normalised units).
+  // What a node hands to its parent (centre in normalised units; in a subtree's traversal, the
+  // centre is not known yet and is left out).
   struct NodeState {
     SphereQuadric quadric;
     WidthIntervals widths;
@@ -86,6 +109,8 @@ class HierarchyRefitter {
     std::vector<double> positions, planes;
     std::vector<float> projections;
     std::vector<NodeState> stack;
+    std::vector<FitLanes> fits;         // per group of four slots
+    std::vector<double> slot_centres;   // 3 per slot, once fitted
   };
 
   // Connectivity and importance the cached parts were built for.

@@ -1,0 +1,14 @@
+#pragma once
+// fit_sphere's conditioning tests (sphere_fit.cpp), shared with the refit's four-lane fits
+// (leaf_kernels.h), which must decide as it does. No Eigen here: the AVX2 kernels rename it.
+
+namespace spheremesh {
+
+// A Cholesky pivot below this fraction of its diagonal entry counts as singular: relative, so
+// the test means the same for a model in millimetres or in kilometres (SPEC §4.3).
+constexpr double kFitRelativePivot = 1e-9;
+// A "solution" farther than this many times the problem's own size from the merged pair is the
+// mark of a nearly free direction (a tube's axis) rather than a real optimum.
+constexpr double kFitMaxRelativeReach = 100.0;
+
+}  // namespace spheremesh
