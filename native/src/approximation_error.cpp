@@ -198,6 +198,16 @@ ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& ap
     // Outside the union, unless in a void (its nearest boundary is a void's wall): exact.
     if (signed_distance >= 0.0 && (!has_voids || !boundary.on_enclosed_void[to_boundary.closest(p).triangle]))
       return signed_distance;
+    if (signed_distance > 0.0) {
+      // Walls of no thickness (slabs of radius-0 spheres) are outer boundary that the boundary
+      // mesh cannot hold: exact again if the point is in the exterior after all, or if the
+      // exterior lies just beyond its nearest point of the union (then that point, at the
+      // signed distance, is on the outer boundary, which is no nearer than the union).
+      if (reaches_exterior(boundary, to_union, p)) return signed_distance;
+      const Eigen::Vector3d nearest = to_union.closest(p).closest_point;
+      const Eigen::Vector3d beyond = nearest + (1e-5 * boundary.cell_size / signed_distance) * (nearest - p);
+      if (reaches_exterior(boundary, to_union, beyond)) return signed_distance;
+    }
     // Inside the union or a void, |signed distance| is only a lower bound of the distance to
     // the outer boundary (SphereMeshDistance); the distance to the outer boundary point found
     // through the mesh is an upper bound, exact to second order in that point's offset from

@@ -445,12 +445,55 @@ BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution, b
     std::vector<float> clearance;
     const std::vector<char> exterior = exterior_grid_points(distance, grid, clearance);
     result.on_enclosed_void = enclosed_void_triangles(result.mesh, outside_point, exterior, clearance, grid.cell);
+    result.grid_origin = grid.origin;
+    result.grid_cells = grid.cells;
+    result.exterior_point = exterior;
   }
   return result;
 }
 
 BoundaryMesh boundary_mesh(const SphereMesh& sphere_mesh, int resolution, bool mark_enclosed_voids) {
   return boundary_mesh(SphereMeshDistance(sphere_mesh), resolution, mark_enclosed_voids);
+}
+
+bool reaches_exterior(const BoundaryMesh& boundary, const SphereMeshDistance& distance,
+                      const Eigen::Vector3d& point) {
+  if (boundary.on_enclosed_void.size() != static_cast<size_t>(boundary.mesh.triangles.rows()))
+    throw InputError("reaches_exterior needs a boundary mesh with its enclosed voids marked");
+  if (boundary.exterior_point.empty()) return false;
+  Grid grid;
+  grid.origin = boundary.grid_origin;
+  grid.cell = boundary.cell_size;
+  grid.cells = boundary.grid_cells;
+  const double start_clearance = distance.signed_distance(point, grid.cell);
+  constexpr int kTraceSteps = 256;
+  constexpr double kBlocked = 1e-9;
+  if (!(start_clearance >= kBlocked * grid.cell)) return false;
+  const Eigen::Vector3d cell_position = (point - grid.origin) / grid.cell;
+  std::array<int, 3> low;
+  for (int axis = 0; axis < 3; ++axis) {
+    low[axis] = static_cast<int>(std::floor(cell_position[axis]));
+    if (low[axis] < 0 || low[axis] >= grid.cells[axis]) return false;
+  }
+  // Sphere tracing toward each reached corner: a step never exceeds the clearance, so it never
+  // crosses a surface; a clearance below kBlocked cells, or a trace longer than kTraceSteps,
+  // counts as blocked. Starting just off a wall of no thickness is fine: moving away from it,
+  // the clearance grows geometrically.
+  for (int corner = 0; corner < 8; ++corner) {
+    const int i = low[0] + (corner & 1), j = low[1] + ((corner >> 1) & 1), k = low[2] + ((corner >> 2) & 1);
+    if (!boundary.exterior_point[grid.point_index(i, j, k)]) continue;
+    const Eigen::Vector3d target = grid.point(i, j, k);
+    const double length = (target - point).norm();
+    const Eigen::Vector3d direction = (target - point) / std::max(length, 1e-300);
+    double travelled = 0.0, clearance = start_clearance;
+    for (int step = 0; step < kTraceSteps; ++step) {
+      if (clearance < kBlocked * grid.cell) break;
+      if (travelled + clearance >= length) return true;  // the ball here holds the target
+      travelled += clearance;
+      clearance = distance.signed_distance(point + travelled * direction, grid.cell);
+    }
+  }
+  return false;
 }
 
 TriangleMesh boundary_part(const BoundaryMesh& boundary, bool on_enclosed_void) {

@@ -73,6 +73,21 @@ TEST(ApproximationError, HollowShellIsMeasuredByItsOuterBoundary) {
   EXPECT_EQ(measure_error(test_shapes::icosphere(4, 1.0), one_sphere(0.9), kSampling).enclosed_void_area_fraction, 0.0);
 }
 
+// The same shell with one face a wall of no thickness (its three spheres of radius 0), which
+// no boundary mesh can hold, against the icosahedron just inside the shell's centres: the
+// input's copy of that face lies in the void, 0.0008 under the wall, whose other side is the
+// exterior. The wall is outer boundary, so those points are at their distance to it (measured
+// to the thick parts' outer side, as before this test, the maximum was 0.298). Every other face lies
+// inside its slab, at most 0.1 from the outer side.
+TEST(ApproximationError, WallOfNoThicknessIsOuterBoundary) {
+  SphereMesh shell = test_shapes::hollow_shell(1.0, 0.1);
+  for (int k = 0; k < 3; ++k) shell.spheres(shell.triangles(0, k), 3) = 0.0;
+  const TriangleMesh input = test_shapes::icosphere(0, 0.999);
+  const ApproximationError error = measure_error(input, shell, kSampling);
+  EXPECT_LT(error.max_input_to_approximation, 0.11);
+  EXPECT_GT(error.enclosed_void_area_fraction, 0.2);
+}
+
 // A meshed capsule against its two spheres and their edge (a round cone with equal radii):
 // the sphere-mesh of a limb; errors are the capsule mesh's own sag only.
 TEST(ApproximationError, MeshedCapsuleAgainstItsTwoSpheresAndEdge) {

@@ -124,6 +124,32 @@ TEST(BoundaryMesh, MarksTheInsideOfAHollowShellAsAnEnclosedVoid) {
   EXPECT_EQ(std::count(open_boundary.on_enclosed_void.begin(), open_boundary.on_enclosed_void.end(), true), 0);
 }
 
+// The hollow shell with one face a wall of no thickness (its spheres of radius 0): the mesh
+// cannot hold the wall, but the flood fill stops at it, so the void stays enclosed. A point just
+// outside the wall is in the exterior, one just inside (or the centre) is not, and neither is
+// a point inside a slab.
+TEST(BoundaryMesh, ReachesExteriorStopsAtWallsOfNoThickness) {
+  SphereMesh shell = test_shapes::hollow_shell(1.0, 0.1);
+  for (int k = 0; k < 3; ++k) shell.spheres(shell.triangles(0, k), 3) = 0.0;
+  const SphereMeshDistance distance(shell);
+  const BoundaryMesh boundary = boundary_mesh(distance, 48, true);
+  EXPECT_GT(std::count(boundary.on_enclosed_void.begin(), boundary.on_enclosed_void.end(), true), 0);
+  Eigen::Vector3d corner[3];
+  for (int k = 0; k < 3; ++k) corner[k] = shell.spheres.row(shell.triangles(0, k)).head<3>().transpose();
+  const Eigen::Vector3d centroid = (corner[0] + corner[1] + corner[2]) / 3.0;
+  const Eigen::Vector3d outward = (corner[1] - corner[0]).cross(corner[2] - corner[0]).normalized();
+  ASSERT_GT(outward.dot(centroid), 0.0);
+  const double offset = 1e-3 * boundary.cell_size;
+  EXPECT_TRUE(reaches_exterior(boundary, distance, centroid + offset * outward));
+  EXPECT_FALSE(reaches_exterior(boundary, distance, centroid - offset * outward));
+  EXPECT_FALSE(reaches_exterior(boundary, distance, Eigen::Vector3d::Zero()));
+  EXPECT_TRUE(reaches_exterior(boundary, distance, 1.25 * centroid));
+  EXPECT_FALSE(reaches_exterior(boundary, distance, Eigen::Vector3d(3.0, 0.0, 0.0))) << "outside the grid";
+  const Eigen::Vector3d in_slab = shell.spheres.row(shell.triangles(5, 0)).head<3>().transpose();
+  EXPECT_FALSE(reaches_exterior(boundary, distance, in_slab));
+  EXPECT_THROW(reaches_exterior(boundary_mesh(distance, 48), distance, centroid), InputError);
+}
+
 // Bad resolutions are refused; an empty sphere-mesh gives an empty mesh.
 TEST(BoundaryMesh, RejectsBadResolutionAndAcceptsEmpty) {
   const SphereMesh one = make_sphere_mesh({{0, 0, 0, 1}}, {}, {});

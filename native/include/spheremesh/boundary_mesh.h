@@ -8,6 +8,7 @@
 // most one grid cell, so no point of the mesh is farther than one cell diagonal from the
 // surface; on smooth parts the deviation is the chord sag, about cell² / (8 · radius). Features
 // thinner than a cell may be missed. Measured figures are in docs/measurement.md.
+#include <array>
 #include <vector>
 
 #include "spheremesh/sphere_mesh.h"
@@ -24,6 +25,12 @@ struct BoundaryMesh {
   // wall of a hollow shell of slabs); false on the outer boundary, the part a viewer can see.
   // Walls of no thickness (slabs of radius-0 spheres) can join the two in `mesh`.
   std::vector<bool> on_enclosed_void;
+  // With the voids marked (else empty): the grid of the flood fill (point (i, j, k) at
+  // grid_origin + cell_size * (i, j, k), i in [0, grid_cells[0]], ...) and, per point in
+  // x-major order, 1 when the exterior reaches it. Used by reaches_exterior.
+  Eigen::Vector3d grid_origin = Eigen::Vector3d::Zero();
+  std::array<int, 3> grid_cells{};
+  std::vector<char> exterior_point;
 };
 
 /// `resolution`: grid cells along the longest side of the union's bounding box, in [2, 2048]
@@ -40,5 +47,16 @@ BoundaryMesh boundary_mesh(const SphereMesh& sphere_mesh, int resolution, bool m
 /// boundary (false), with only the vertices they use. Throws InputError unless the voids were
 /// marked (boundary_mesh with mark_enclosed_voids).
 TriangleMesh boundary_part(const BoundaryMesh& boundary, bool on_enclosed_void);
+
+/// Whether `point` (outside the union) lies in the exterior that the void marking flooded: a
+/// straight segment from it to a reached grid point of its cell misses the union (sphere
+/// tracing, which never steps through a surface, however thin). Sound: true only with such a
+/// path; false for points inside the union, in an enclosed void, outside the grid, or when no
+/// segment is found clear within the trace's step budget. A point on the exterior side of a
+/// wall of no thickness (a slab of radius-0 spheres, which `mesh` cannot hold) is exterior:
+/// that wall is outer boundary. `distance` must be the one `boundary` was built from; throws
+/// InputError unless the voids were marked.
+bool reaches_exterior(const BoundaryMesh& boundary, const SphereMeshDistance& distance,
+                      const Eigen::Vector3d& point);
 
 }  // namespace spheremesh
