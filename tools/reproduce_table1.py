@@ -5,7 +5,7 @@ For every mesh: `spheremesh approximate` at the paper's sphere count (camel 50, 
 elephant 45, the others 50), `spheremesh qem` to as many vertices, `spheremesh evaluate` on
 both; the table (generated, never typed) puts the paper's figures beside ours.
 
-    tools/reproduce_table1.py [--build build] [--meshes DIR] [--out docs/results.md]
+    tools/reproduce_table1.py [--build build] [--meshes DIR] [--out docs/results.md] [--refine N]
 """
 import argparse
 import json
@@ -86,10 +86,10 @@ def evaluate(tool, mesh, approximation):
     return figures, seconds
 
 
-def measure(tool, mesh, spheres, workdir):
+def measure(tool, mesh, spheres, workdir, refine=0):
     stem = mesh.stem
     sm_path, qem_path = workdir / f"{stem}.json", workdir / f"{stem}_qem.off"
-    _, sm_seconds = run([tool, "approximate", mesh, "--spheres", spheres, "-o", sm_path])
+    _, sm_seconds = run([tool, "approximate", mesh, "--spheres", spheres, "--refine", refine, "-o", sm_path])
     sm = json.loads(sm_path.read_text())
     _, qem_seconds = run([tool, "qem", mesh, "--vertices", spheres, "-o", qem_path])
     sm_figures, sm_eval_seconds = evaluate(tool, mesh, sm_path)
@@ -238,6 +238,8 @@ def main():
     parser.add_argument("--build", default=str(ROOT / "build"))
     parser.add_argument("--meshes", default=str(pathlib.Path.home() / ".cache/spheremesh/meshes"))
     parser.add_argument("--out", default=str(ROOT / "docs/results.md"))
+    parser.add_argument("--refine", type=int, default=0,
+                        help="spheremesh approximate --refine N (the level's last fit; default 0, off)")
     args = parser.parse_args()
     tool = pathlib.Path(args.build) / "spheremesh"
     if not tool.is_file():
@@ -247,7 +249,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for file, spheres, paper_name in MESHES:
             print(f"{file}: {spheres} spheres", flush=True)
-            row = measure(tool, pathlib.Path(args.meshes) / file, spheres, pathlib.Path(tmp))
+            row = measure(tool, pathlib.Path(args.meshes) / file, spheres, pathlib.Path(tmp), args.refine)
             print(f"  SM {row['sm']}  QEM {row['qem']}", flush=True)
             rows.append((file.rsplit(".", 1)[0], spheres, paper_name, row))
     write_report(rows, pathlib.Path(args.out), tool)

@@ -1,4 +1,4 @@
-// spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [-o OUT.json] [--stats]
+// spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [--refine N] [-o OUT.json] [--stats]
 #include <chrono>
 #include <iostream>
 #include <sstream>
@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "spheremesh/approximation.h"
 #include "spheremesh/errors.h"
+#include "spheremesh/level_refinement.h"
 #include "spheremesh/mesh_io.h"
 #include "spheremesh/sphere_mesh_json.h"
 
@@ -21,6 +22,9 @@ const char kUsage[] =
     "                diagonal, default 0 (off); e.g. 0.02 lets thin shells become sheets\n"
     "  --point-pull W  weight of the centre's pull toward its region (regularises tube fits),\n"
     "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
+    "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres,\n"
+    "                radii within their bound) toward the input vertices (docs/algorithm.md);\n"
+    "                default 0 (off); the complex and the hierarchy are unchanged\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
@@ -31,7 +35,7 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 int run_approximate(int argc, char** argv) {
   return run_reporting_errors(kUsage, [&] {
-    const CommandLine args(argc, argv, {"--spheres", "--sigma", "--enrich", "--point-pull", "-o"}, {"--stats", "--help"});
+    const CommandLine args(argc, argv, {"--spheres", "--sigma", "--enrich", "--point-pull", "--refine", "-o"}, {"--stats", "--help"});
     if (args.has("--help")) {
       std::cout << kUsage << '\n';
       return 0;
@@ -44,6 +48,9 @@ int run_approximate(int argc, char** argv) {
     options.enrichment = args.number("--enrich", 0.0);
     options.point_pull = args.number("--point-pull", options.point_pull);
     const int spheres = args.integer("--spheres", 0);
+    spheremesh::LevelRefinementOptions refinement;
+    refinement.iterations = args.integer("--refine", 0);
+    if (refinement.iterations < 0) throw UsageError("--refine must be at least 0");
 
     const auto start = std::chrono::steady_clock::now();
     const spheremesh::TriangleMesh mesh = spheremesh::read_mesh(input_path);
@@ -54,12 +61,15 @@ int run_approximate(int argc, char** argv) {
     } catch (const spheremesh::InputError& error) {
       throw spheremesh::InputError(input_path + ": " + error.what());
     }
+    if (refinement.iterations > 0)
+      spheremesh::refine_level_spheres(result.prepared.mesh, result.level.vertex_sphere, result.level.sphere_mesh,
+                                       refinement);
     const double total_ms = milliseconds_since(start);
     const auto& sm = result.level.sphere_mesh;
 
     std::ostringstream extra;
     extra << "\"parameters\": {\"spheres\": " << spheres << ", \"sigma\": " << options.sigma
-          << ", \"enrich\": " << options.enrichment << "}";
+          << ", \"enrich\": " << options.enrichment << ", \"refine\": " << refinement.iterations << "}";
     write_text_output(args.text("-o", "-"), spheremesh::sphere_mesh_to_json(sm, extra.str()));
     if (args.has("--stats")) {
       std::cerr << input_path << ": " << mesh.vertices.rows() << " vertices, "
