@@ -5,15 +5,12 @@
 #include <limits>
 #include <queue>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "spheremesh/errors.h"
 #include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_fit.h"
 #include "spheremesh/vertex_quadrics.h"
-
-#include "leaf_kernels.h"
 
 namespace spheremesh {
 namespace {
@@ -113,18 +110,12 @@ class Decimator {
         if (v > u) pairs.emplace_back(u, v);
     }
     // Scoring is independent per pair (both cores); remembering is in order (deterministic).
-    const int pair_count = static_cast<int>(pairs.size());
-    std::vector<int> us(pair_count), vs(pair_count);
-    for (int p = 0; p < pair_count; ++p) std::tie(us[p], vs[p]) = pairs[p];
-    std::vector<SphereFit> fits(pair_count);
-    constexpr int kChunk = 1024;
+    std::vector<double> cost(pairs.size());
 #pragma omp parallel for schedule(static)
-    for (int first = 0; first < pair_count; first += kChunk) {
-      fit_pairs(-1, &us[first], &vs[first], std::min(kChunk, pair_count - first), &fits[first]);
-    }
-    for (int p = 0; p < pair_count; ++p) {
-      remember_pair(us[p], fits[p].cost, vs[p]);
-      remember_pair(vs[p], fits[p].cost, us[p]);
+    for (size_t p = 0; p < pairs.size(); ++p) cost[p] = fit_pair(pairs[p].first, pairs[p].second).cost;
+    for (size_t p = 0; p < pairs.size(); ++p) {
+      remember_pair(pairs[p].first, cost[p], pairs[p].second);
+      remember_pair(pairs[p].second, cost[p], pairs[p].first);
     }
     for (int u = 0; u < node_count_; ++u)
       if (merged_into_[u] < 0) push_remembered_best(u);
@@ -191,41 +182,6 @@ class Decimator {
                       centre_[u], centre_[v]);
   }
 
-  // fit_pair(u, v[i]) for i < count (u < 0: us[i] instead of u), four at a time through the
-  // lane kernel: the same bits, fewer instructions and overlapping divisions.
-  void fit_pairs(int u, const int* us, const int* vs, int count, SphereFit* fits) const {
-    const auto kernel = leaf_kernels().fit_spheres;
-    FitLanes lanes;
-    for (int first = 0; first < count; first += 4) {
-      const int lanes_used = std::min(4, count - first);
-      for (int lane = 0; lane < 4; ++lane) {
-        const int i = first + std::min(lane, lanes_used - 1);  // spare lanes repeat the last
-        const int p = u >= 0 ? u : us[i], q = vs[i];
-        const SphereQuadric& qa = quadric_[slot_[p]];
-        const SphereQuadric& qb = quadric_[slot_[q]];
-        for (int m = 0; m < 10; ++m) lanes.a[m][lane] = qa.a[m] + qb.a[m];
-        for (int m = 0; m < 4; ++m) lanes.b[m][lane] = qa.b[m] + qb.b[m];
-        lanes.c[lane] = qa.c + qb.c;
-        lanes.max_radius[lane] = kRadiusBoundFactor * merged_width(width_[slot_[p]], width_[slot_[q]]);
-        for (int e = 0; e < 3; ++e) {
-          lanes.u[e][lane] = centre_[p][e];
-          lanes.v[e][lane] = centre_[q][e];
-        }
-      }
-      double spheres[16], costs[4];
-      const int settled = kernel(lanes, spheres, costs);
-      for (int lane = 0; lane < lanes_used; ++lane) {
-        SphereFit& fit = fits[first + lane];
-        if (settled >> lane & 1) {
-          fit.sphere = Eigen::Map<const Eigen::Vector4d>(spheres + 4 * lane);
-          fit.cost = costs[lane];
-        } else {
-          fit = fit_pair(u >= 0 ? u : us[first + lane], vs[first + lane]);
-        }
-      }
-    }
-  }
-
   void push_entry(int u, double cost, int partner) {
     queue_.push({cost, u, partner, ++stamp_[u]});
   }
@@ -235,12 +191,8 @@ class Decimator {
   // neighbours learn their pair's cost, so that they need not rescan for it.
   void scan_pairs(int u, bool check_flips, bool is_new = false) {
     forget_pairs(u);
-    const std::vector<int>& partners = neighbours_[u];
-    scan_fits_.resize(partners.size());
-    fit_pairs(u, nullptr, partners.data(), static_cast<int>(partners.size()), scan_fits_.data());
-    for (size_t k = 0; k < partners.size(); ++k) {
-      const int v = partners[k];
-      const SphereFit& fit = scan_fits_[k];
+    for (const int v : neighbours_[u]) {
+      const SphereFit fit = fit_pair(u, v);
       // A new node's pairs are new to its neighbours too.
       if (is_new) remember_pair(v, fit.cost, u);
       if (check_flips && fit.cost < worst_remembered(u) &&
@@ -398,7 +350,6 @@ class Decimator {
   std::vector<std::vector<int>> neighbours_;
   std::vector<std::vector<int>> incident_triangles_;  // mesh triangles spanning 3 nodes
   CandidateQueue queue_;
-  std::vector<SphereFit> scan_fits_;  // scan_pairs' scratch
 };
 
 void Decimator::connect_nearby_vertices(double radius) {

@@ -328,8 +328,8 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
           lanes.c[lane] = lanes.c[0];
           lanes.max_radius[lane] = lanes.max_radius[0];
         }
-        double spheres[16], costs[4];
-        const int settled = kernels.fit_spheres(lanes, spheres, costs);
+        double spheres[16];
+        const int settled = kernels.fit_spheres(lanes, spheres);
         for (int lane = 0; lane < 4; ++lane) {
           const int slot = 4 * group + lane;
           if (fits.slot_children[slot][0] == kPadding) continue;
