@@ -313,20 +313,16 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
         FitLanes& lanes = buffers.fits[group];
         for (int lane = 0; lane < 4; ++lane) {
           const std::array<int, 2>& children = fits.slot_children[4 * group + lane];
-          // A padding lane repeats lane 0 (never padding: each height starts a group).
-          const int from = children[0] == kPadding ? 0 : lane;
-          const std::array<int, 2>& source = fits.slot_children[4 * group + from];
-          const double* u = centre_of(source[0]);
-          const double* v = centre_of(source[1]);
+          if (children[0] == kPadding) {  // never lane 0: each height starts a group
+            copy_lane(lanes, 0, lane);
+            continue;
+          }
+          const double* u = centre_of(children[0]);
+          const double* v = centre_of(children[1]);
           for (int e = 0; e < 3; ++e) {
             lanes.u[e][lane] = u[e];
             lanes.v[e][lane] = v[e];
           }
-          if (from == lane) continue;
-          for (int m = 0; m < 10; ++m) lanes.a[m][lane] = lanes.a[m][0];
-          for (int m = 0; m < 4; ++m) lanes.b[m][lane] = lanes.b[m][0];
-          lanes.c[lane] = lanes.c[0];
-          lanes.max_radius[lane] = lanes.max_radius[0];
         }
         double spheres[16];
         const int settled = kernels.fit_spheres(lanes, spheres);

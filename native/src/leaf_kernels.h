@@ -29,6 +29,19 @@ struct alignas(32) FitLanes {
   double u[3][4], v[3][4];  // the merged pair's centres
 };
 
+/// Lane `to` of `lanes` made a copy of lane `from`: a batch of fewer than four problems fills
+/// its spare lanes so (their answers are dropped).
+inline void copy_lane(FitLanes& lanes, int from, int to) {
+  for (auto& row : lanes.a) row[to] = row[from];
+  for (auto& row : lanes.b) row[to] = row[from];
+  lanes.c[to] = lanes.c[from];
+  lanes.max_radius[to] = lanes.max_radius[from];
+  for (int e = 0; e < 3; ++e) {
+    lanes.u[e][to] = lanes.u[e][from];
+    lanes.v[e][to] = lanes.v[e][from];
+  }
+}
+
 struct LeafKernels {
   /// Planes (TrianglePlane's layout, kPlaneDoubles each) of triangles [begin, end) of
   /// `triangles` (3 corners each) over `vertices` (3 doubles each). `corner_importance` has 3
