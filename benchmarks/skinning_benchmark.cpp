@@ -1,7 +1,7 @@
 // Prints, in one run, the rig's figures (issue 4) beside their goals:
 //   - on a ~100k-vertex mesh at 50 spheres: the factorisation of (L + lambda M), all weights
 //     of that level, and one level switch (another level's extraction and weights, no refactor);
-//   - the refit of a ~200k-vertex hierarchy (median of several runs).
+//   - the refit of a 204k-vertex hierarchy (median of several runs).
 // The meshes are real meshes of the cache made finer by midpoint subdivision (which keeps their
 // shape exactly, so the sphere-meshes stay those of the original).
 //
@@ -154,6 +154,20 @@ TriangleMesh subdivided_mesh(const std::string& path, Eigen::Index min_vertices)
   return mesh;
 }
 
+// a and b as one mesh of two parts, b moved along x clear of a.
+TriangleMesh side_by_side(const TriangleMesh& a, const TriangleMesh& b) {
+  TriangleMesh both;
+  both.vertices.resize(a.vertices.rows() + b.vertices.rows(), 3);
+  both.vertices.topRows(a.vertices.rows()) = a.vertices;
+  const double shift = a.vertices.col(0).maxCoeff() - b.vertices.col(0).minCoeff() +
+                       0.5 * (a.vertices.colwise().maxCoeff() - a.vertices.colwise().minCoeff()).norm();
+  both.vertices.bottomRows(b.vertices.rows()) = b.vertices.rowwise() + Eigen::RowVector3d(shift, 0.0, 0.0);
+  both.triangles.resize(a.triangles.rows() + b.triangles.rows(), 3);
+  both.triangles.topRows(a.triangles.rows()) = a.triangles;
+  both.triangles.bottomRows(b.triangles.rows()) = b.triangles.array() + static_cast<int>(a.vertices.rows());
+  return both;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,10 +180,12 @@ int main(int argc, char** argv) {
     else if (arg == "--compare-solvers") compare_solvers = true;
     else dir = arg;
   }
-  // fandisk (6475 vertices) subdivides to 103k; refined_elephant (44460) to 178k.
+  // fandisk (6475 vertices) subdivides to 103k; refined_elephant (44460) to 178k, and elk
+  // (1645) to 26k beside it make the refit's 204k.
   const std::string skinning_mesh_path = dir + "/fandisk.off";
   const std::string refit_mesh_path = dir + "/refined_elephant.off";
-  for (const std::string& path : {skinning_mesh_path, refit_mesh_path})
+  const std::string refit_second_path = dir + "/elk.off";
+  for (const std::string& path : {skinning_mesh_path, refit_mesh_path, refit_second_path})
     if (!std::filesystem::exists(path)) {
       std::printf("%s missing (run tools/fetch_meshes.py)\n", path.c_str());
       return 1;
@@ -229,7 +245,8 @@ int main(int argc, char** argv) {
 
   // Refit of a ~200k-vertex hierarchy to its own (undeformed) mesh: the same work as after a
   // deformation, since the refit has no early exit. Its leaf ingredients are timed alone too.
-  const TriangleMesh refit_mesh = subdivided_mesh(refit_mesh_path, 150000);
+  const TriangleMesh refit_mesh =
+      side_by_side(subdivided_mesh(refit_mesh_path, 150000), subdivided_mesh(refit_second_path, 25000));
   CollapseHierarchy refit_hierarchy_copy = build_hierarchy(refit_mesh, DecimationOptions{});
   char label[80];
   std::snprintf(label, sizeof label, "refit, %lld-vertex hierarchy",
