@@ -367,24 +367,27 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   }
 
   // Into node order: sequential stores, independent loads. A leaf is its vertex, mapped to
-  // the normalised units and back as the decimation does.
+  // the normalised units and back as the decimation does; the mesh takes the new positions in
+  // the same pass (which is a no-op when `vertices` is the mesh's own).
   Spheres& spheres = hierarchy.node_spheres;
   spheres.resize(hierarchy.node_count(), 4);
+  Vertices& mesh_vertices = hierarchy.mesh.vertices;
+  mesh_vertices.resize(leaf_count, 3);
 #pragma omp parallel
   {
 #pragma omp for schedule(static) nowait
     for (int node = 0; node < leaf_count; ++node) {
-      const Eigen::RowVector3d unit =
-          (vertices.row(node) - normalization.centre.transpose()) / normalization.scale;
+      const Eigen::RowVector3d position = vertices.row(node);
+      const Eigen::RowVector3d unit = (position - normalization.centre.transpose()) / normalization.scale;
       spheres.row(node).head<3>() = unit * normalization.scale + normalization.centre.transpose();
       spheres(node, 3) = 0.0;
+      mesh_vertices.row(node) = position;
     }
 #pragma omp for schedule(static)
     for (int k = 0; k < hierarchy.collapse_count(); ++k) {
       spheres.row(leaf_count + k) = staged_.row(plan_.staged_at[k]);
     }
   }
-  hierarchy.mesh.vertices = vertices;
 }
 
 }  // namespace spheremesh

@@ -28,6 +28,22 @@ TEST(HierarchyRefit, UndeformedMeshReproducesEverySphereExactly) {
   EXPECT_TRUE(refitted.node_spheres == original.node_spheres);
 }
 
+// The hierarchy's mesh takes the new positions; refitting to the mesh's own vertices (the same
+// array) changes nothing.
+TEST(HierarchyRefit, MeshTakesTheNewPositionsAndItsOwnAreANoOp) {
+  const CollapseHierarchy original = test::whole_hierarchy(test::tube(4.0, 0.4, 30, 16));
+  CollapseHierarchy refitted = original;
+  const Vertices moved = transformed(original.mesh.vertices, Eigen::Matrix3d::Identity(), Eigen::Vector3d(1, 2, 3));
+  refit_hierarchy(refitted, moved);
+  EXPECT_TRUE(refitted.mesh.vertices == moved);
+  HierarchyRefitter refitter;
+  refitter.refit(refitted, refitted.mesh.vertices);
+  EXPECT_TRUE(refitted.mesh.vertices == moved);
+  CollapseHierarchy once_more = original;
+  refit_hierarchy(once_more, moved);
+  EXPECT_TRUE(refitted.node_spheres == once_more.node_spheres);
+}
+
 // A translation of the whole mesh is a change of frame: every sphere must follow it (the
 // stored normalisation is a similarity, so quadrics and widths are equivariant; the widths
 // are floats, hence a tolerance of float precision rather than of double).
