@@ -61,9 +61,11 @@ int run_approximate(int argc, char** argv) {
     } catch (const spheremesh::InputError& error) {
       throw spheremesh::InputError(input_path + ": " + error.what());
     }
+    const auto refine_start = std::chrono::steady_clock::now();
     if (refinement.iterations > 0)
       spheremesh::refine_level_spheres(result.prepared.mesh, result.level.vertex_sphere, result.level.sphere_mesh,
                                        refinement);
+    const double refine_ms = milliseconds_since(refine_start);
     const double total_ms = milliseconds_since(start);
     const auto& sm = result.level.sphere_mesh;
 
@@ -79,7 +81,7 @@ int run_approximate(int argc, char** argv) {
                 << " triangles\nhierarchy: " << result.hierarchy.collapse_count()
                 << " collapses, levels " << result.hierarchy.min_spheres() << ".."
                 << result.hierarchy.leaf_count << " spheres\ntime: read " << read_ms
-                << " ms, total " << total_ms << " ms\n";
+                << " ms, refine " << refine_ms << " ms, total " << total_ms << " ms\n";
     }
     return 0;
   });

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
@@ -14,7 +16,23 @@ namespace spheremesh {
 
 namespace {
 
-// The spheres of a primitive (1, 2 or 3) and the weights of its core point over them.
+// Sums over residuals run in parallel over chunks of this many, each chunk summed in order and
+// the chunks' sums added in chunk order: the same bits whatever the number of threads.
+constexpr int kChunkSize = 1024;
+
+// One residual ρ of the objective Σ weight · ρ², linearised: it depends on `count` spheres (0:
+// on none, e.g. a vertex at a core point) through their interpolation weights λ_k, with
+// ∂ρ/∂(centre_k, radius_k) = λ_k · jacobian.
+struct Residual {
+  std::array<int, 3> sphere{};
+  std::array<double, 3> lambda{};
+  int count = 0;
+  Eigen::Vector4d jacobian = Eigen::Vector4d::Zero();
+  double value = 0.0, weight = 0.0;
+  int primitive = -1;  // the nearest primitive (SphereMeshDistance::primitives() numbering)
+};
+
+// The spheres of a primitive (1, 2 or 3).
 int primitive_spheres(const SphereMesh& sphere_mesh, SphereMeshPrimitive primitive, std::array<int, 3>& spheres) {
   if (primitive.kind == PrimitiveKind::sphere) {
     spheres[0] = primitive.index;
@@ -29,6 +47,7 @@ int primitive_spheres(const SphereMesh& sphere_mesh, SphereMeshPrimitive primiti
   return 3;
 }
 
+// The weights of a core point (on the primitive's simplex of centres) over its spheres.
 void core_weights(const SphereMesh& sphere_mesh, int count, const std::array<int, 3>& spheres,
                   const Eigen::Vector3d& core, std::array<double, 3>& weight) {
   if (count == 1) {
@@ -61,14 +80,127 @@ void core_weights(const SphereMesh& sphere_mesh, int count, const std::array<int
   weight = {1.0 - u - v, u, v};
 }
 
-double objective(const SphereMesh& sphere_mesh, const Vertices& points, const Eigen::VectorXd& area) {
-  const SphereMeshDistance to_union(sphere_mesh);
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const double d = to_union.signed_distance(points.row(i).transpose());
-    sum += area[i] * d * d;
+// Σ weight · value² over `residuals`, in fixed chunks (see kChunkSize).
+double weighted_square_sum(const std::vector<Residual>& residuals) {
+  const int count = static_cast<int>(residuals.size());
+  const int chunks = (count + kChunkSize - 1) / kChunkSize;
+  std::vector<double> chunk_sum(chunks, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    double sum = 0.0;
+    for (int i = chunk * kChunkSize; i < std::min(count, (chunk + 1) * kChunkSize); ++i)
+      sum += residuals[i].weight * residuals[i].value * residuals[i].value;
+    chunk_sum[chunk] = sum;
   }
+  double sum = 0.0;
+  for (double s : chunk_sum) sum += s;
   return sum;
+}
+
+// Input → union: per vertex i, ρ_i = its signed distance d_i to the union, weight a_i,
+// linearised on its nearest primitive at the nearest interpolated sphere:
+// d = |p − Σ λ_k c_k| − Σ λ_k r_k, so ∂d/∂c_k = −λ_k u, ∂d/∂r_k = −λ_k (u = (p − core) / |p − core|).
+// Fills one residual per vertex (in parallel; each written by one thread). `previous` (the
+// same vertices' residuals before the spheres moved, or empty) gives each search its start.
+void vertex_residuals(const SphereMesh& sphere_mesh, const Vertices& points, const Eigen::VectorXd& area,
+                      const std::vector<Residual>& previous, std::vector<Residual>& residuals) {
+  const SphereMeshDistance to_union(sphere_mesh);
+  const int n = static_cast<int>(points.rows());
+  const bool hinted = static_cast<int>(previous.size()) == n;
+  residuals.assign(n, Residual{});
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    if (!(area[i] > 0.0)) continue;
+    Residual& residual = residuals[i];
+    const Eigen::Vector3d p = points.row(i).transpose();
+    const SphereMeshClosest closest = to_union.closest(p, hinted ? previous[i].primitive : -1);
+    residual.primitive = closest.primitive_number;
+    residual.value = closest.signed_distance;
+    residual.weight = area[i];
+    Eigen::Vector3d direction = p - closest.core_point;
+    const double length = direction.norm();
+    if (!(length > 0.0)) continue;  // at a core point: no direction to linearise along
+    direction /= length;
+    residual.count = primitive_spheres(sphere_mesh, closest.primitive, residual.sphere);
+    core_weights(sphere_mesh, residual.count, residual.sphere, closest.core_point, residual.lambda);
+    residual.jacobian << -direction, -1.0;
+  }
+}
+
+// Which 4×4 blocks of the normal matrix can be non-zero: (s, s) and (s, t) for spheres s < t
+// sharing a wire edge or a triangle. Compressed rows: row s lists s, then its t > s, sorted.
+struct BlockPattern {
+  std::vector<int> row_start, column;
+
+  int block(int s, int t) const {  // s <= t, (s, t) in the pattern
+    const auto first = column.begin() + row_start[s], last = column.begin() + row_start[s + 1];
+    return static_cast<int>(std::lower_bound(first, last, t) - column.begin());
+  }
+};
+
+BlockPattern block_pattern(const SphereMesh& sphere_mesh) {
+  const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
+  std::vector<std::vector<int>> neighbours(sphere_count);
+  const auto link = [&](int a, int b) { neighbours[std::min(a, b)].push_back(std::max(a, b)); };
+  for (Eigen::Index e = 0; e < sphere_mesh.edges.rows(); ++e) link(sphere_mesh.edges(e, 0), sphere_mesh.edges(e, 1));
+  for (Eigen::Index t = 0; t < sphere_mesh.triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) link(sphere_mesh.triangles(t, k), sphere_mesh.triangles(t, (k + 1) % 3));
+  BlockPattern pattern;
+  pattern.row_start.push_back(0);
+  for (int s = 0; s < sphere_count; ++s) {
+    std::vector<int>& row = neighbours[s];
+    row.push_back(s);
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    pattern.column.insert(pattern.column.end(), row.begin(), row.end());
+    pattern.row_start.push_back(static_cast<int>(pattern.column.size()));
+  }
+  return pattern;
+}
+
+// Gauss-Newton normal equations J^T W J and gradient J^T W ρ (the objective's half gradient),
+// summed in residual order (deterministic). `blocks` is indexed as the pattern.
+void accumulate_normal_equations(const BlockPattern& pattern, const std::vector<Residual>& residuals,
+                                 std::vector<Eigen::Matrix4d>& blocks, Eigen::VectorXd& gradient) {
+  for (const Residual& residual : residuals) {
+    if (residual.count == 0) continue;
+    const Eigen::Matrix4d outer = residual.weight * residual.jacobian * residual.jacobian.transpose();
+    const Eigen::Vector4d along = residual.weight * residual.value * residual.jacobian;
+    for (int k = 0; k < residual.count; ++k) {
+      const int s = residual.sphere[k];
+      gradient.segment<4>(4 * s) += residual.lambda[k] * along;
+      for (int l = 0; l < residual.count; ++l) {
+        const int t = residual.sphere[l];
+        if (t < s) continue;
+        blocks[pattern.block(s, t)] += (residual.lambda[k] * residual.lambda[l]) * outer;
+      }
+    }
+  }
+}
+
+// The lower triangle of the normal matrix (4 #S square), with `diagonal_extra` added to its
+// diagonal. Every pattern entry is stored (zeros too), so the sparsity pattern is the same at
+// every call and one symbolic analysis serves all factorisations.
+Eigen::SparseMatrix<double> lower_normal_matrix(const BlockPattern& pattern, const std::vector<Eigen::Matrix4d>& blocks,
+                                                const Eigen::VectorXd& diagonal_extra) {
+  const int sphere_count = static_cast<int>(pattern.row_start.size()) - 1;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(16 * pattern.column.size());
+  for (int s = 0; s < sphere_count; ++s) {
+    for (int b = pattern.row_start[s]; b < pattern.row_start[s + 1]; ++b) {
+      const int t = pattern.column[b];
+      for (int row = 0; row < 4; ++row)
+        for (int col = 0; col < 4; ++col) {
+          if (t == s && row < col) continue;
+          double value = blocks[b](row, col);
+          if (t == s && row == col) value += diagonal_extra[4 * s + row];
+          entries.emplace_back(4 * t + row, 4 * s + col, value);
+        }
+    }
+  }
+  Eigen::SparseMatrix<double> matrix(4 * sphere_count, 4 * sphere_count);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  return matrix;
 }
 
 }  // namespace
@@ -107,62 +239,55 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
     radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), kRadiusBoundFactor * width);
   }
 
+  // The complex never changes, so neither does the normal matrix's pattern: one symbolic
+  // analysis (fill-reducing ordering) for every factorisation.
   const int unknowns = 4 * sphere_count;
-  double value = objective(sphere_mesh, mesh.vertices, area), damping = 1e-3;
+  const BlockPattern pattern = block_pattern(sphere_mesh);
+  std::vector<Eigen::Matrix4d> blocks(pattern.column.size());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  bool analysed = false;
+
+  std::vector<Residual> residuals, trial_residuals;
+  vertex_residuals(sphere_mesh, mesh.vertices, area, {}, residuals);
+  double value = weighted_square_sum(residuals), damping = 1e-3;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    // Normal equations of the linearised residuals (each touches at most 3 spheres).
-    const SphereMeshDistance to_union(sphere_mesh);
-    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(unknowns, unknowns);
+    std::fill(blocks.begin(), blocks.end(), Eigen::Matrix4d::Zero());
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unknowns);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!(area[i] > 0.0)) continue;
-      const Eigen::Vector3d p = mesh.vertices.row(i).transpose();
-      const SphereMeshClosest closest = to_union.closest(p);
-      const PrimitiveDistance nearest = distance_to_primitive(sphere_mesh, closest.primitive, p);
-      std::array<int, 3> spheres;
-      std::array<double, 3> weight;
-      const int count = primitive_spheres(sphere_mesh, closest.primitive, spheres);
-      core_weights(sphere_mesh, count, spheres, nearest.core_point, weight);
-      Eigen::Vector3d direction = p - nearest.core_point;
-      const double length = direction.norm();
-      if (!(length > 0.0)) continue;
-      direction /= length;
-      // d = |p − Σ λ_k c_k| − Σ λ_k r_k: ∂d/∂c_k = −λ_k direction, ∂d/∂r_k = −λ_k.
-      std::array<int, 12> index;
-      std::array<double, 12> derivative;
-      int used = 0;
-      for (int k = 0; k < count; ++k) {
-        for (int axis = 0; axis < 3; ++axis) {
-          index[used] = 4 * spheres[k] + axis;
-          derivative[used++] = -weight[k] * direction[axis];
-        }
-        index[used] = 4 * spheres[k] + 3;
-        derivative[used++] = -weight[k];
-      }
-      for (int x = 0; x < used; ++x) {
-        gradient[index[x]] += area[i] * derivative[x] * closest.signed_distance;
-        for (int y = 0; y < used; ++y) normal(index[x], index[y]) += area[i] * derivative[x] * derivative[y];
-      }
-    }
-    const double mean_diagonal = normal.trace() / unknowns;
+    accumulate_normal_equations(pattern, residuals, blocks, gradient);
+    Eigen::VectorXd normal_diagonal(unknowns);
+    for (int s = 0; s < sphere_count; ++s) normal_diagonal.segment<4>(4 * s) = blocks[pattern.row_start[s]].diagonal();
+    const double mean_diagonal = normal_diagonal.sum() / unknowns;
+
     bool accepted = false;
     for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
-      Eigen::MatrixXd system = normal;
+      Eigen::VectorXd diagonal_extra(unknowns);
       for (int k = 0; k < unknowns; ++k)
-        system(k, k) += damping * (normal(k, k) + 1e-6 * mean_diagonal) + options.proximity * region_area[k / 4];
-      const Eigen::VectorXd step = system.ldlt().solve(-gradient);
-      SphereMesh trial = sphere_mesh;
-      for (int s = 0; s < sphere_count; ++s) {
-        for (int c = 0; c < 4; ++c) trial.spheres(s, c) += step[4 * s + c];
-        trial.spheres(s, 3) = std::clamp(trial.spheres(s, 3), 0.0, radius_bound[s]);
+        diagonal_extra[k] =
+            damping * (normal_diagonal[k] + 1e-6 * mean_diagonal) + options.proximity * region_area[k / 4];
+      const Eigen::SparseMatrix<double> system = lower_normal_matrix(pattern, blocks, diagonal_extra);
+      if (!analysed) {
+        solver.analyzePattern(system);
+        analysed = true;
       }
-      if (!trial.spheres.allFinite()) {
+      solver.factorize(system);
+      Eigen::VectorXd step;
+      if (solver.info() == Eigen::Success) step = solver.solve(-gradient);
+      SphereMesh trial = sphere_mesh;
+      if (step.size() == unknowns) {
+        for (int s = 0; s < sphere_count; ++s) {
+          for (int c = 0; c < 4; ++c) trial.spheres(s, c) += step[4 * s + c];
+          trial.spheres(s, 3) = std::clamp(trial.spheres(s, 3), 0.0, radius_bound[s]);
+        }
+      }
+      if (step.size() != unknowns || !trial.spheres.allFinite()) {
         damping *= 10.0;
         continue;
       }
-      const double trial_value = objective(trial, mesh.vertices, area);
+      vertex_residuals(trial, mesh.vertices, area, residuals, trial_residuals);
+      const double trial_value = weighted_square_sum(trial_residuals);
       if (trial_value < value) {
         sphere_mesh = std::move(trial);
+        residuals.swap(trial_residuals);
         value = trial_value;
         damping = std::max(1e-6, damping * 0.3);
         accepted = true;

@@ -217,17 +217,23 @@ PrimitiveDistance SphereMeshDistance::primitive_distance(int p, const Eigen::Vec
   return distance_to_sphere(point, sphere_mesh_.spheres.row(primitives_[p].index).transpose());
 }
 
-SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point) const {
+SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point) const { return closest(point, -1); }
+
+SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point, int hint) const {
+  const bool hinted = hint >= 0 && hint < static_cast<int>(primitives_.size());
+  const PrimitiveDistance at_hint = hinted ? primitive_distance(hint, point) : PrimitiveDistance{};
   double best = 0.0;
-  const int nearest = closest_primitive(
+  int nearest = closest_primitive(
       tree_, point,
       [&](int p) { return primitive_distance(p, point).signed_distance; },
-      best);
+      best, hinted ? at_hint.signed_distance : std::numeric_limits<double>::infinity());
+  if (nearest < 0 && hinted) nearest = hint;
   if (nearest < 0) {
-    return {std::numeric_limits<double>::infinity(), point, {PrimitiveKind::sphere, -1}};
+    return {std::numeric_limits<double>::infinity(), point, {PrimitiveKind::sphere, -1}, point, 0.0, -1};
   }
-  const PrimitiveDistance found = primitive_distance(nearest, point);
-  return {found.signed_distance, found.closest_point, primitives_[nearest]};
+  const PrimitiveDistance found = nearest == hint ? at_hint : primitive_distance(nearest, point);
+  return {found.signed_distance, found.closest_point, primitives_[nearest], found.core_point, found.core_radius,
+          nearest};
 }
 
 double SphereMeshDistance::signed_distance(const Eigen::Vector3d& point, double upper_bound) const {

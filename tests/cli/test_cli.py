@@ -4,6 +4,7 @@
     test_cli.py SPHEREMESH_BINARY SOURCE_DIR
 """
 import json
+import os
 import pathlib
 import subprocess
 import sys
@@ -15,8 +16,8 @@ SOURCE = pathlib.Path(sys.argv.pop(1))
 ELEPHANT = str(SOURCE / "data" / "elephant.off")
 
 
-def run(*args):
-    return subprocess.run([BINARY, *args], capture_output=True, text=True, timeout=300)
+def run(*args, env=None):
+    return subprocess.run([BINARY, *args], capture_output=True, text=True, timeout=300, env=env)
 
 
 class Approximate(unittest.TestCase):
@@ -42,6 +43,19 @@ class Approximate(unittest.TestCase):
             self.assertEqual(result.stdout, "")
             self.assertIn("20 spheres", result.stderr)
             self.assertEqual(len(json.loads(out.read_text())["spheres"]), 20)
+
+    def test_refined_level_does_not_depend_on_the_thread_count(self):
+        # The refinement's distances run on all cores; its sums are in a fixed order, so one
+        # and two threads must write the same bytes.
+        outputs = []
+        for threads in ("1", "2"):
+            result = run("approximate", ELEPHANT, "--spheres", "45", "--refine", "4",
+                         env={**os.environ, "OMP_NUM_THREADS": threads})
+            self.assertEqual(result.returncode, 0, result.stderr)
+            outputs.append(result.stdout)
+        self.assertEqual(outputs[0], outputs[1])
+        plain = run("approximate", ELEPHANT, "--spheres", "45")
+        self.assertNotEqual(outputs[0], plain.stdout, "--refine moved no sphere")
 
     def test_bad_input_is_one_line_naming_the_file(self):
         for args, fragment in [

@@ -25,7 +25,9 @@ struct LevelRefinementOptions {
 /// 3/4 of its region's directional width)] and keeps the step only if the objective drops
 /// (else the damping rises; at most 8 tries). The objective therefore never increases.
 /// `vertex_sphere`: per vertex of `mesh`, its region's sphere (SphereMeshLevel::vertex_sphere).
-/// Deterministic (sequential sums in vertex order). Returns the final objective. Throws
+/// The normal matrix is sparse (4×4 blocks for spheres sharing a primitive; one symbolic
+/// analysis, a sparse LDLᵀ per try); distances are computed on all cores, sums in a fixed order,
+/// so the result does not depend on the number of threads. Returns the final objective. Throws
 /// InputError if the sizes disagree or the sphere-mesh is invalid.
 double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
                             SphereMesh& sphere_mesh, const LevelRefinementOptions& options = {});

@@ -83,6 +83,11 @@ struct SphereMeshClosest {
   double signed_distance;         // +inf for a sphere-mesh with no sphere
   Eigen::Vector3d closest_point;  // on the nearest primitive's surface
   SphereMeshPrimitive primitive;  // index -1 for a sphere-mesh with no sphere
+  // The nearest primitive's interpolated sphere whose surface holds closest_point
+  // (PrimitiveDistance::core_point, core_radius); `point` and 0 when there is no sphere.
+  Eigen::Vector3d core_point = Eigen::Vector3d::Zero();
+  double core_radius = 0.0;
+  int primitive_number = -1;  // `primitive` as an index into SphereMeshDistance::primitives()
 };
 
 /// Builds the hierarchy over a sphere-mesh's primitives once, then answers many queries
@@ -95,6 +100,11 @@ class SphereMeshDistance {
 
   /// The nearest primitive to `point` and the signed distance to it (see the file comment).
   SphereMeshClosest closest(const Eigen::Vector3d& point) const;
+  /// The same, starting from primitive `hint` (an index into primitives(), e.g. the answer for
+  /// this point before the spheres moved, or for a nearby point): its distance bounds the search
+  /// from the start, so fewer boxes are opened. The same signed distance as closest(point); at
+  /// a tie the hint is kept. A hint out of range (e.g. -1) is no hint.
+  SphereMeshClosest closest(const Eigen::Vector3d& point, int hint) const;
   /// min(signed distance, upper_bound): a finite bound prunes the search (faster "is it at
   /// least this far?" tests).
   double signed_distance(const Eigen::Vector3d& point,
