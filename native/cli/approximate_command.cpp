@@ -23,7 +23,8 @@ const char kUsage[] =
     "  --point-pull W  weight of the centre's pull toward its region (regularises tube fits),\n"
     "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
     "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres,\n"
-    "                radii within their bound) toward the input vertices (docs/algorithm.md);\n"
+    "                radii within their bound) to reduce the squared distances between the\n"
+    "                input and the union, both ways (docs/algorithm.md);\n"
     "                default 0 (off); the complex and the hierarchy are unchanged\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -11,6 +12,7 @@
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_mesh_distance.h"
+#include "spheremesh/triangle_mesh_distance.h"
 
 namespace spheremesh {
 
@@ -19,6 +21,8 @@ namespace {
 // Sums over residuals run in parallel over chunks of this many, each chunk summed in order and
 // the chunks' sums added in chunk order: the same bits whatever the number of threads.
 constexpr int kChunkSize = 1024;
+// About this many samples of the union's boundary per evaluation (the union → input term).
+constexpr double kSurfaceSampleBudget = 20000.0;
 
 // One residual ρ of the objective Σ weight · ρ², linearised: it depends on `count` spheres (0:
 // on none, e.g. a vertex at a core point) through their interpolation weights λ_k, with
@@ -29,6 +33,7 @@ struct Residual {
   int count = 0;
   Eigen::Vector4d jacobian = Eigen::Vector4d::Zero();
   double value = 0.0, weight = 0.0;
+  double cost = 0.0;   // its term of the objective (weight · value² unless a robust loss)
   int primitive = -1;  // the nearest primitive (SphereMeshDistance::primitives() numbering)
 };
 
@@ -80,8 +85,8 @@ void core_weights(const SphereMesh& sphere_mesh, int count, const std::array<int
   weight = {1.0 - u - v, u, v};
 }
 
-// Σ weight · value² over `residuals`, in fixed chunks (see kChunkSize).
-double weighted_square_sum(const std::vector<Residual>& residuals) {
+// Σ cost over `residuals`, in fixed chunks (see kChunkSize).
+double cost_sum(const std::vector<Residual>& residuals) {
   const int count = static_cast<int>(residuals.size());
   const int chunks = (count + kChunkSize - 1) / kChunkSize;
   std::vector<double> chunk_sum(chunks, 0.0);
@@ -89,7 +94,7 @@ double weighted_square_sum(const std::vector<Residual>& residuals) {
   for (int chunk = 0; chunk < chunks; ++chunk) {
     double sum = 0.0;
     for (int i = chunk * kChunkSize; i < std::min(count, (chunk + 1) * kChunkSize); ++i)
-      sum += residuals[i].weight * residuals[i].value * residuals[i].value;
+      sum += residuals[i].cost;
     chunk_sum[chunk] = sum;
   }
   double sum = 0.0;
@@ -117,6 +122,7 @@ void vertex_residuals(const SphereMesh& sphere_mesh, const Vertices& points, con
     residual.primitive = closest.primitive_number;
     residual.value = closest.signed_distance;
     residual.weight = area[i];
+    residual.cost = area[i] * residual.value * residual.value;
     Eigen::Vector3d direction = p - closest.core_point;
     const double length = direction.norm();
     if (!(length > 0.0)) continue;  // at a core point: no direction to linearise along
@@ -124,6 +130,168 @@ void vertex_residuals(const SphereMesh& sphere_mesh, const Vertices& points, con
     residual.count = primitive_spheres(sphere_mesh, closest.primitive, residual.sphere);
     core_weights(sphere_mesh, residual.count, residual.sphere, closest.core_point, residual.lambda);
     residual.jacobian << -direction, -1.0;
+  }
+}
+
+// The union → input term's settings, in the input's units.
+struct SurfaceTerm {
+  double weight = 0.0;     // β; 0 = no term
+  double scale = 0.0;      // σ of the robust loss
+  double tolerance = 0.0;  // a sample deeper than this inside the union is covered
+  int resolution = 2;      // q of surface_samples
+};
+
+// A point of one piece of the union's boundary: x = Σ λ_k (c_k + r_k n) over `count` spheres,
+// for the piece's fixed parameters (λ, and the normal n's place on the piece), `area` the
+// surface it stands for.
+struct SurfaceSample {
+  std::array<int, 3> sphere{};
+  std::array<double, 3> lambda{};
+  int count = 0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double area = 0.0;
+};
+
+// Samples of the pieces whose union holds the union's boundary: every sphere's surface
+// (4q² Fibonacci directions), every edge's lateral cone (q positions × 4q angles), every
+// triangle's two tangent faces (q² sub-triangle centroids each). The layout depends on the
+// complex and q only (a degenerate piece gives samples of no area), so sample j is the same
+// point of the same piece from one evaluation to the next. The caller decides which samples
+// are on the boundary.
+std::vector<SurfaceSample> surface_samples(const SphereMesh& sphere_mesh,
+                                           const std::vector<std::pair<int, int>>& complex_edges, int q) {
+  const Spheres& spheres = sphere_mesh.spheres;
+  const int sphere_count = static_cast<int>(spheres.rows());
+  std::vector<SurfaceSample> samples;
+  const double pi = 3.14159265358979323846, golden_angle = pi * (3.0 - std::sqrt(5.0));
+  const int sphere_directions = 4 * q * q;
+  for (int s = 0; s < sphere_count; ++s) {
+    const double r = spheres(s, 3);
+    for (int m = 0; m < sphere_directions; ++m) {
+      SurfaceSample sample;
+      const double z = 1.0 - (2.0 * m + 1.0) / sphere_directions, ring = std::sqrt(std::max(0.0, 1.0 - z * z));
+      sample.normal << ring * std::cos(m * golden_angle), ring * std::sin(m * golden_angle), z;
+      sample.sphere[0] = s;
+      sample.lambda[0] = 1.0;
+      sample.count = 1;
+      sample.area = 4.0 * pi * r * r / sphere_directions;
+      samples.push_back(sample);
+    }
+  }
+  for (const auto& [a, b] : complex_edges) {
+    const Eigen::Vector3d c0 = spheres.row(a).head<3>().transpose(), c1 = spheres.row(b).head<3>().transpose();
+    const double r0 = spheres(a, 3), r1 = spheres(b, 3), length = (c1 - c0).norm();
+    const int positions = q, angles = 4 * q;
+    if (!(length > std::abs(r0 - r1)) || !(r0 + r1 > 0.0)) {  // one sphere holds the other, or a segment
+      samples.resize(samples.size() + positions * angles);
+      continue;
+    }
+    const Eigen::Vector3d axis = (c1 - c0) / length, across = axis.unitOrthogonal(), third = axis.cross(across);
+    const double sine = (r0 - r1) / length, cosine = std::sqrt(1.0 - sine * sine);
+    for (int i = 0; i < positions; ++i) {
+      const double t = (i + 0.5) / positions, radius = (1.0 - t) * r0 + t * r1;
+      for (int j = 0; j < angles; ++j) {
+        const double phi = 2.0 * pi * (j + 0.5 * (i % 2)) / angles;
+        SurfaceSample sample;
+        sample.normal = sine * axis + cosine * (std::cos(phi) * across + std::sin(phi) * third);
+        sample.sphere = {a, b, 0};
+        sample.lambda = {1.0 - t, t, 0.0};
+        sample.count = 2;
+        sample.area = 2.0 * pi * radius * length * cosine * cosine / (positions * angles);
+        samples.push_back(sample);
+      }
+    }
+  }
+  for (Eigen::Index tri = 0; tri < sphere_mesh.triangles.rows(); ++tri) {
+    const std::array<int, 3> corner = {sphere_mesh.triangles(tri, 0), sphere_mesh.triangles(tri, 1),
+                                       sphere_mesh.triangles(tri, 2)};
+    const Slab faces = slab(spheres.row(corner[0]).transpose(), spheres.row(corner[1]).transpose(),
+                            spheres.row(corner[2]).transpose());
+    if (!faces.has_faces) {  // collinear centres or no common tangent plane: the edges' cones hold it
+      samples.resize(samples.size() + 2 * q * q);
+      continue;
+    }
+    for (double side : {1.0, -1.0}) {
+      const Eigen::Vector3d normal = faces.in_plane_normal + side * faces.out_of_plane * faces.normal;
+      std::array<Eigen::Vector3d, 3> touch;
+      for (int k = 0; k < 3; ++k) touch[k] = spheres.row(corner[k]).head<3>().transpose() + spheres(corner[k], 3) * normal;
+      const double face_area = 0.5 * (touch[1] - touch[0]).cross(touch[2] - touch[0]).norm();
+      const auto add = [&](double u, double v) {
+        SurfaceSample sample;
+        sample.normal = normal;
+        sample.sphere = corner;
+        sample.lambda = {1.0 - u - v, u, v};
+        sample.count = 3;
+        sample.area = face_area / (q * q);
+        samples.push_back(sample);
+      };
+      for (int i = 0; i < q; ++i)
+        for (int j = 0; i + j < q; ++j) {
+          add((i + 1.0 / 3.0) / q, (j + 1.0 / 3.0) / q);
+          if (i + j + 1 < q) add((i + 2.0 / 3.0) / q, (j + 2.0 / 3.0) / q);
+        }
+    }
+  }
+  return samples;
+}
+
+// Union → input: per sample of the union's boundary (surface_samples, dropping those deeper
+// than `tolerance` inside another primitive), ρ = its distance e to the input, with the robust
+// cost β·area·σ²·log(1 + e²/σ²) (≈ β·area·e² for e ≪ σ, bounded growth for far points such as
+// the walls of a hollow shell, which only a flood fill could tell from an open crevice) and its
+// iteratively reweighted weight β·area / (1 + e²/σ²). x moves with the spheres as
+// Σ λ_k (c_k + r_k n) with n held (its normal velocity is exact: n·δc(λ) + δr(λ)), so
+// ∂e/∂c_k = λ_k u, ∂e/∂r_k = λ_k u·n, u = (x − y) / e, y the nearest input point.
+void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance& to_input,
+                       const std::vector<Eigen::Vector3d>& input_normals,
+                       const std::vector<std::pair<int, int>>& complex_edges, const SurfaceTerm& term,
+                       const std::vector<Residual>& previous, std::vector<Residual>& residuals) {
+  residuals.clear();
+  if (!(term.weight > 0.0)) return;
+  const TriangleMesh& input = to_input.mesh();
+  const SphereMeshDistance to_union(sphere_mesh);
+  const std::vector<SurfaceSample> samples = surface_samples(sphere_mesh, complex_edges, term.resolution);
+  const int count = static_cast<int>(samples.size());
+  const bool hinted = static_cast<int>(previous.size()) == count;
+  residuals.assign(count, Residual{});
+  const Spheres& spheres = sphere_mesh.spheres;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < count; ++i) {
+    const SurfaceSample& sample = samples[i];
+    if (!(sample.area > 0.0)) continue;
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for (int k = 0; k < sample.count; ++k)
+      x += sample.lambda[k] *
+           (spheres.row(sample.sphere[k]).head<3>().transpose() + spheres(sample.sphere[k], 3) * sample.normal);
+    if (to_union.signed_distance(x, -term.tolerance) < -term.tolerance) continue;  // covered
+    // Start from the triangle nearest to this sample at the last evaluation: its distance
+    // bounds the search (if nothing is closer, it is the nearest).
+    const int hint = hinted ? previous[i].primitive : -1;
+    TriangleMeshClosest nearest{std::numeric_limits<double>::infinity(), x, -1};
+    if (hint >= 0) {
+      const auto corner = [&](int k) -> Eigen::Vector3d {
+        return input.vertices.row(input.triangles(hint, k)).transpose();
+      };
+      const Eigen::Vector3d on_hint = closest_point_on_triangle(x, corner(0), corner(1), corner(2));
+      nearest = to_input.closest(x, (on_hint - x).norm());
+      if (nearest.triangle < 0) nearest = {(on_hint - x).norm(), on_hint, hint};
+    } else {
+      nearest = to_input.closest(x);
+    }
+    if (nearest.triangle >= 0 && sample.normal.dot(input_normals[nearest.triangle]) < 0.0)
+      continue;  // faces against its nearest input: an inner wall (a hollow shell's, a crevice's)
+    Residual& residual = residuals[i];
+    residual.primitive = nearest.triangle;
+    const double e = nearest.distance, ratio = e * e / (term.scale * term.scale);
+    residual.value = e;
+    residual.weight = term.weight * sample.area / (1.0 + ratio);
+    residual.cost = term.weight * sample.area * term.scale * term.scale * std::log1p(ratio);
+    if (!(e > 0.0)) continue;
+    const Eigen::Vector3d u = (x - nearest.closest_point) / e;
+    residual.count = sample.count;
+    residual.sphere = sample.sphere;
+    residual.lambda = sample.lambda;
+    residual.jacobian << u, u.dot(sample.normal);
   }
 }
 
@@ -247,13 +415,58 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
   bool analysed = false;
 
-  std::vector<Residual> residuals, trial_residuals;
-  vertex_residuals(sphere_mesh, mesh.vertices, area, {}, residuals);
-  double value = weighted_square_sum(residuals), damping = 1e-3;
+  // The pull toward the decimation's spheres: Σ_s proximity · area_s · |s − s_original|².
+  const Spheres original = sphere_mesh.spheres;
+  const auto pull_value = [&](const Spheres& spheres) {
+    double sum = 0.0;
+    for (int s = 0; s < sphere_count; ++s)
+      sum += options.proximity * region_area[s] * (spheres.row(s) - original.row(s)).squaredNorm();
+    return sum;
+  };
+
+  // The union → input term: the complex's edges (the pattern's off-diagonal blocks) and a
+  // sampling density giving about kSurfaceSampleBudget samples (q from 1 to 4).
+  std::vector<std::pair<int, int>> complex_edges;
+  for (int s = 0; s < sphere_count; ++s)
+    for (int b = pattern.row_start[s] + 1; b < pattern.row_start[s + 1]; ++b) complex_edges.emplace_back(s, pattern.column[b]);
+  const double diagonal = (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
+  SurfaceTerm term;
+  term.weight = options.surface_weight;
+  term.scale = options.surface_scale * diagonal;
+  term.tolerance = 1e-7 * diagonal;
+  const double per_q2 = 4.0 * sphere_count + 4.0 * complex_edges.size() + 2.0 * sphere_mesh.triangles.rows();
+  term.resolution = std::clamp(static_cast<int>(std::sqrt(kSurfaceSampleBudget / std::max(1.0, per_q2))), 1, 4);
+  const TriangleMeshDistance to_input(mesh);
+  std::vector<Eigen::Vector3d> input_normals(mesh.triangles.rows());
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                          c = mesh.vertices.row(mesh.triangles(t, 2));
+    input_normals[t] = (b - a).cross(c - a).normalized();
+  }
+
+  struct Evaluation {
+    std::vector<Residual> vertices, surface;
+    double value = 0.0;
+  };
+  const std::vector<Residual> no_hints;
+  const auto evaluate = [&](const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) {
+    vertex_residuals(spheres, mesh.vertices, area, previous ? previous->vertices : no_hints, out.vertices);
+    if (term.weight > 0.0) surface_residuals(spheres, to_input, input_normals, complex_edges, term, previous ? previous->surface : no_hints,
+                                            out.surface);
+    out.value = cost_sum(out.vertices) + cost_sum(out.surface) + pull_value(spheres.spheres);
+  };
+
+  Evaluation current, trial_evaluation;
+  evaluate(sphere_mesh, nullptr, current);
+  double damping = 1e-3;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     std::fill(blocks.begin(), blocks.end(), Eigen::Matrix4d::Zero());
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unknowns);
-    accumulate_normal_equations(pattern, residuals, blocks, gradient);
+    accumulate_normal_equations(pattern, current.vertices, blocks, gradient);
+    accumulate_normal_equations(pattern, current.surface, blocks, gradient);
+    for (int s = 0; s < sphere_count; ++s)
+      gradient.segment<4>(4 * s) +=
+          options.proximity * region_area[s] * (sphere_mesh.spheres.row(s) - original.row(s)).transpose();
     Eigen::VectorXd normal_diagonal(unknowns);
     for (int s = 0; s < sphere_count; ++s) normal_diagonal.segment<4>(4 * s) = blocks[pattern.row_start[s]].diagonal();
     const double mean_diagonal = normal_diagonal.sum() / unknowns;
@@ -283,12 +496,10 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
         damping *= 10.0;
         continue;
       }
-      vertex_residuals(trial, mesh.vertices, area, residuals, trial_residuals);
-      const double trial_value = weighted_square_sum(trial_residuals);
-      if (trial_value < value) {
+      evaluate(trial, &current, trial_evaluation);
+      if (trial_evaluation.value < current.value) {
         sphere_mesh = std::move(trial);
-        residuals.swap(trial_residuals);
-        value = trial_value;
+        std::swap(current, trial_evaluation);
         damping = std::max(1e-6, damping * 0.3);
         accepted = true;
       } else {
@@ -297,6 +508,7 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
     }
     if (!accepted) break;
   }
+  const double value = current.value;
   return value;
 }
 

@@ -14,8 +14,8 @@ namespace {
 const ErrorSampling kSampling{20000, 64};
 
 // One sphere, off centre and too small, against a unit icosphere whose vertices all lie on the
-// unit sphere: the known answer is the unit sphere itself (objective 0), which the
-// proximity pull only slows down. The measured error must fall with it.
+// unit sphere: with the input → union term alone (no pull, no union → input term) the known
+// answer is the unit sphere itself (objective 0). The measured error must fall with it.
 TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
   const TriangleMesh input = test_shapes::icosphere(3, 1.0);
   SphereMesh one;
@@ -27,6 +27,8 @@ TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
   const ApproximationError before = measure_error(input, one, kSampling);
   LevelRefinementOptions options;
   options.iterations = 20;
+  options.proximity = 0.0;
+  options.surface_weight = 0.0;
   SphereMesh refined = one;
   const double value = refine_level_spheres(input, vertex_sphere, refined, options);
   EXPECT_LT(value, 1e-8);
@@ -35,6 +37,59 @@ TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
   const ApproximationError after = measure_error(input, refined, kSampling);
   EXPECT_LT(after.hausdorff, 0.1 * before.hausdorff);
   EXPECT_LT(after.mean_input_to_approximation, 0.1 * before.mean_input_to_approximation);
+}
+
+// One sphere too large for a unit icosphere (radius 1.3, off centre), with the default options:
+// both terms want the unit sphere; the union → input term, measured by M21, is what the
+// sphere's excess costs, and it must fall tenfold. The answer is the unit sphere up to the
+// pull toward the start (weight 0.01 of the area) and the icosphere's chord sag (~3e-3).
+TEST(LevelRefinement, ASphereTooLargeShrinksOntoTheSphereItApproximates) {
+  const TriangleMesh input = test_shapes::icosphere(3, 1.0);
+  SphereMesh one;
+  one.spheres.resize(1, 4);
+  one.spheres << 0.05, 0.0, -0.03, 1.3;
+  one.edges.resize(0, 2);
+  one.triangles.resize(0, 3);
+  const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
+  const ApproximationError before = measure_error(input, one, kSampling);
+  LevelRefinementOptions options;
+  options.iterations = 20;
+  SphereMesh refined = one;
+  refine_level_spheres(input, vertex_sphere, refined, options);
+  EXPECT_LT(refined.spheres.row(0).head<3>().norm(), 5e-3);
+  EXPECT_NEAR(refined.spheres(0, 3), 1.0, 5e-3);
+  const ApproximationError after = measure_error(input, refined, kSampling);
+  EXPECT_LT(after.mean_approximation_to_input, 0.1 * before.mean_approximation_to_input);
+  EXPECT_LT(after.max_approximation_to_input, 0.1 * before.max_approximation_to_input);
+}
+
+// A unit sphere that fits a unit icosphere, and a lone sphere bulging out of it (centre 1.5,
+// radius 0.3) that no vertex has as its nearest primitive: the input → union term cannot see
+// it (it stays exactly where it is without the union → input term), only the union → input
+// term can, and it must pull the bulge in: its farthest point is 0.8 from the input.
+TEST(LevelRefinement, ABulgeNoVertexSeesIsPulledIn) {
+  const TriangleMesh input = test_shapes::icosphere(3, 1.0);
+  SphereMesh bulge;
+  bulge.spheres.resize(2, 4);
+  bulge.spheres << 0.0, 0.0, 0.0, 1.0, 1.5, 0.0, 0.0, 0.3;
+  bulge.edges.resize(0, 2);
+  bulge.triangles.resize(0, 3);
+  const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
+  const ApproximationError before = measure_error(input, bulge, kSampling);
+  EXPECT_GT(before.max_approximation_to_input, 0.75);
+
+  LevelRefinementOptions blind;
+  blind.surface_weight = 0.0;
+  SphereMesh unseen = bulge;
+  refine_level_spheres(input, vertex_sphere, unseen, blind);
+  EXPECT_TRUE(unseen.spheres.row(1) == bulge.spheres.row(1)) << "no vertex term reaches the bulge";
+
+  SphereMesh refined = bulge;
+  refine_level_spheres(input, vertex_sphere, refined);
+  const ApproximationError after = measure_error(input, refined, kSampling);
+  EXPECT_LT(after.max_approximation_to_input, 0.1 * before.max_approximation_to_input);
+  EXPECT_LT(after.mean_approximation_to_input, 0.5 * before.mean_approximation_to_input);
+  EXPECT_LE(after.mean_input_to_approximation, before.mean_input_to_approximation + 1e-3);
 }
 
 // A hollow shell of slabs inside the unit sphere (regions: each input vertex to its nearest

@@ -1,8 +1,8 @@
 #pragma once
 // An optional last fit of an extracted level against its input (not in the paper): the spheres
-// (centres and radii) are moved to reduce the squared distance of the input's vertices to the
-// union, by damped Gauss-Newton steps. The complex, the regions and the hierarchy are left as
-// they are, so the hierarchy record and its refit are unaffected.
+// (centres and radii) are moved to reduce the squared distances between the input and the
+// union (both ways), by damped Gauss-Newton steps. The complex, the regions and the hierarchy
+// are left as they are, so the hierarchy record and its refit are unaffected.
 #include <vector>
 
 #include "spheremesh/sphere_mesh.h"
@@ -12,18 +12,31 @@ namespace spheremesh {
 
 struct LevelRefinementOptions {
   int iterations = 8;  // Gauss-Newton steps (each accepted only if the objective decreases)
-  // Weight of a pull of every sphere toward where the decimation put it, relative to its
-  // region's area: Σ_s proximity · area_s · |Δs|². Keeps directions the input does not see
-  // (a slab's sphere sliding in its plane) from drifting; 0 = none.
-  double proximity = 0.3;
+  // Weight of a pull of every sphere (x, y, z, r) toward where the decimation put it, relative
+  // to its region's area: Σ_s proximity · area_s · |s − s_original|², part of the objective.
+  // Keeps directions the input does not see (a slab's sphere sliding in its plane) from
+  // drifting; 0 = none.
+  double proximity = 0.01;
+  // Weight β of the union → input term relative to the input → union term; 0 = none.
+  double surface_weight = 1.0;
+  // Scale σ of that term's robust loss, as a fraction of the input's bounding-box diagonal.
+  double surface_scale = 0.01;
 };
 
-/// Objective: Σ_i a_i d_i², a_i the barycentric area of vertex i of `mesh`, d_i its signed
-/// distance to the union of `sphere_mesh`. Each step linearises every d_i on its nearest
-/// primitive (d = |p − c(λ)| − r(λ) at the nearest interpolated sphere, λ fixed), solves the
-/// damped normal equations over the 4 #S unknowns, clamps every radius to [0, max(its radius,
-/// 3/4 of its region's directional width)] and keeps the step only if the objective drops
-/// (else the damping rises; at most 8 tries). The objective therefore never increases.
+/// Objective, in the input's units:
+///   Σ_i a_i d_i²  +  β Σ_j b_j σ² log(1 + e_j²/σ²)  +  the proximity pull,
+/// a_i the barycentric area of vertex i of `mesh` and d_i its signed distance to the union of
+/// `sphere_mesh`; e_j the distance to `mesh` of sample j of the union's boundary and b_j the
+/// area it stands for. The samples are taken on every sphere's surface, every edge's lateral
+/// cone and every triangle's two tangent faces (about 20000 in all), kept where no other
+/// primitive covers them and where they do not face against their nearest input triangle (the
+/// inner wall of a hollow shell or of a crevice, which the input's nearest point does not
+/// belong to). Each step linearises every d_i on its nearest primitive (at the nearest
+/// interpolated sphere, λ fixed) and every e_j at its point Σ λ_k (c_k + r_k n) (n fixed:
+/// the boundary's normal velocity is exact), solves the damped normal equations over the 4 #S
+/// unknowns, clamps every radius to [0, max(its radius, 3/4 of its region's directional
+/// width)] and keeps the step only if the objective drops (else the damping rises; at most 8
+/// tries). The objective therefore never increases.
 /// `vertex_sphere`: per vertex of `mesh`, its region's sphere (SphereMeshLevel::vertex_sphere).
 /// The normal matrix is sparse (4×4 blocks for spheres sharing a primitive; one symbolic
 /// analysis, a sparse LDLᵀ per try); distances are computed on all cores, sums in a fixed order,
