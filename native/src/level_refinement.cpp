@@ -371,6 +371,68 @@ Eigen::SparseMatrix<double> lower_normal_matrix(const BlockPattern& pattern, con
   return matrix;
 }
 
+// Per input vertex its barycentric area; per sphere its region's area and its radius bound
+// (3/4 of the region's directional width over its vertices, never below the radius the
+// decimation gave).
+struct RegionMeasures {
+  Eigen::VectorXd vertex_area, region_area, radius_bound;
+};
+
+RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
+                               const SphereMesh& sphere_mesh) {
+  const Eigen::Index n = mesh.vertices.rows();
+  const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
+  RegionMeasures measures;
+  Eigen::VectorXd& area = measures.vertex_area;
+  area = Eigen::VectorXd::Zero(n);
+  measures.region_area = Eigen::VectorXd::Zero(sphere_count);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                          c = mesh.vertices.row(mesh.triangles(t, 2));
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) area[mesh.triangles(t, k)] += third;
+  }
+  std::vector<WidthIntervals> widths(sphere_count, WidthIntervals::empty());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::array<float, kWidthDirectionCount> projections;
+    for (int j = 0; j < kWidthDirectionCount; ++j)
+      projections[j] = static_cast<float>(mesh.vertices.row(i).dot(width_directions()[j].transpose()));
+    widths[vertex_sphere[i]].include(projections);
+    measures.region_area[vertex_sphere[i]] += area[i];
+  }
+  measures.radius_bound.resize(sphere_count);
+  for (int s = 0; s < sphere_count; ++s) {
+    const double width = measures.region_area[s] > 0.0 ? widths[s].width() : 0.0;
+    measures.radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), kRadiusBoundFactor * width);
+  }
+  return measures;
+}
+
+// Unit normal per input triangle (zero for a triangle of no area).
+std::vector<Eigen::Vector3d> triangle_normals(const TriangleMesh& mesh) {
+  std::vector<Eigen::Vector3d> normals(mesh.triangles.rows());
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                          c = mesh.vertices.row(mesh.triangles(t, 2));
+    normals[t] = (b - a).cross(c - a).normalized();
+  }
+  return normals;
+}
+
+// The union → input term's settings for this sphere-mesh and input: a sampling density giving
+// about kSurfaceSampleBudget samples (q from 1 to 4), lengths scaled by the input's diagonal.
+SurfaceTerm surface_term(const LevelRefinementOptions& options, const TriangleMesh& mesh, const SphereMesh& sphere_mesh,
+                         std::size_t complex_edge_count) {
+  const double diagonal = (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
+  SurfaceTerm term;
+  term.weight = options.surface_weight;
+  term.scale = options.surface_scale * diagonal;
+  term.tolerance = 1e-7 * diagonal;
+  const double per_q2 = 4.0 * sphere_mesh.spheres.rows() + 4.0 * complex_edge_count + 2.0 * sphere_mesh.triangles.rows();
+  term.resolution = std::clamp(static_cast<int>(std::sqrt(kSurfaceSampleBudget / std::max(1.0, per_q2))), 1, 4);
+  return term;
+}
+
 }  // namespace
 
 double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
@@ -384,28 +446,12 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
   for (int s : vertex_sphere)
     if (s < 0 || s >= sphere_count) throw InputError("refine_level_spheres: vertex_sphere out of range");
 
-  // Barycentric vertex areas, region areas and radius bounds (3/4 of the region's width over
-  // its vertices, never below the radius the decimation gave).
-  Eigen::VectorXd area = Eigen::VectorXd::Zero(n), region_area = Eigen::VectorXd::Zero(sphere_count);
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
-                          c = mesh.vertices.row(mesh.triangles(t, 2));
-    const double third = (b - a).cross(c - a).norm() / 6.0;
-    for (int k = 0; k < 3; ++k) area[mesh.triangles(t, k)] += third;
-  }
-  std::vector<WidthIntervals> widths(sphere_count, WidthIntervals::empty());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    std::array<float, kWidthDirectionCount> projections;
-    for (int j = 0; j < kWidthDirectionCount; ++j)
-      projections[j] = static_cast<float>(mesh.vertices.row(i).dot(width_directions()[j].transpose()));
-    widths[vertex_sphere[i]].include(projections);
-    region_area[vertex_sphere[i]] += area[i];
-  }
-  Eigen::VectorXd radius_bound(sphere_count);
-  for (int s = 0; s < sphere_count; ++s) {
-    const double width = region_area[s] > 0.0 ? widths[s].width() : 0.0;
-    radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), kRadiusBoundFactor * width);
-  }
+  // Areas and radius bounds of the regions; the complex's edges (the pattern's off-diagonal
+  // blocks); the input's distance tree and normals for the union → input term.
+  const RegionMeasures regions = region_measures(mesh, vertex_sphere, sphere_mesh);
+  const Eigen::VectorXd& area = regions.vertex_area;
+  const Eigen::VectorXd& region_area = regions.region_area;
+  const Eigen::VectorXd& radius_bound = regions.radius_bound;
 
   // The complex never changes, so neither does the normal matrix's pattern: one symbolic
   // analysis (fill-reducing ordering) for every factorisation.
@@ -424,25 +470,12 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
     return sum;
   };
 
-  // The union → input term: the complex's edges (the pattern's off-diagonal blocks) and a
-  // sampling density giving about kSurfaceSampleBudget samples (q from 1 to 4).
   std::vector<std::pair<int, int>> complex_edges;
   for (int s = 0; s < sphere_count; ++s)
     for (int b = pattern.row_start[s] + 1; b < pattern.row_start[s + 1]; ++b) complex_edges.emplace_back(s, pattern.column[b]);
-  const double diagonal = (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
-  SurfaceTerm term;
-  term.weight = options.surface_weight;
-  term.scale = options.surface_scale * diagonal;
-  term.tolerance = 1e-7 * diagonal;
-  const double per_q2 = 4.0 * sphere_count + 4.0 * complex_edges.size() + 2.0 * sphere_mesh.triangles.rows();
-  term.resolution = std::clamp(static_cast<int>(std::sqrt(kSurfaceSampleBudget / std::max(1.0, per_q2))), 1, 4);
+  const SurfaceTerm term = surface_term(options, mesh, sphere_mesh, complex_edges.size());
   const TriangleMeshDistance to_input(mesh);
-  std::vector<Eigen::Vector3d> input_normals(mesh.triangles.rows());
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
-                          c = mesh.vertices.row(mesh.triangles(t, 2));
-    input_normals[t] = (b - a).cross(c - a).normalized();
-  }
+  const std::vector<Eigen::Vector3d> input_normals = triangle_normals(mesh);
 
   struct Evaluation {
     std::vector<Residual> vertices, surface;
