@@ -278,16 +278,20 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
     } else {
       nearest = to_input.closest(x);
     }
-    if (nearest.triangle >= 0 && sample.normal.dot(input_normals[nearest.triangle]) < 0.0)
-      continue;  // faces against its nearest input: an inner wall (a hollow shell's, a crevice's)
+    const double e = nearest.distance, ratio = e * e / (term.scale * term.scale);
+    const Eigen::Vector3d u = e > 0.0 ? Eigen::Vector3d((x - nearest.closest_point) / e) : Eigen::Vector3d::Zero();
+    // An inner wall (a hollow shell's, a crevice's): the sample is on one side of the input
+    // (u·N, N its nearest triangle's normal; on a face u = ±N) and the union's boundary faces
+    // the other way (u·n). At an edge or a corner of the input, u·N has the same sign for
+    // every triangle there that the point is nearest to, so the test does not depend on
+    // which one the search returns.
+    if (nearest.triangle >= 0 && u.dot(sample.normal) * u.dot(input_normals[nearest.triangle]) < 0.0) continue;
     Residual& residual = residuals[i];
     residual.primitive = nearest.triangle;
-    const double e = nearest.distance, ratio = e * e / (term.scale * term.scale);
     residual.value = e;
     residual.weight = term.weight * sample.area / (1.0 + ratio);
     residual.cost = term.weight * sample.area * term.scale * term.scale * std::log1p(ratio);
     if (!(e > 0.0)) continue;
-    const Eigen::Vector3d u = (x - nearest.closest_point) / e;
     residual.count = sample.count;
     residual.sphere = sample.sphere;
     residual.lambda = sample.lambda;

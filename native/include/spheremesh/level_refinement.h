@@ -29,9 +29,9 @@ struct LevelRefinementOptions {
 /// `sphere_mesh`; e_j the distance to `mesh` of sample j of the union's boundary and b_j the
 /// area it stands for. The samples are taken on every sphere's surface, every edge's lateral
 /// cone and every triangle's two tangent faces (about 20000 in all), kept where no other
-/// primitive covers them and where they do not face against their nearest input triangle (the
-/// inner wall of a hollow shell or of a crevice, which the input's nearest point does not
-/// belong to). Each step linearises every d_i on its nearest primitive (at the nearest
+/// primitive covers them, unless a sample lies on one side of the input and faces the other
+/// way ((u·n)(u·N) < 0, u from its nearest input point, N that triangle's normal: the inner
+/// wall of a hollow shell or of a crevice, which that input point is not the surface of). Each step linearises every d_i on its nearest primitive (at the nearest
 /// interpolated sphere, λ fixed) and every e_j at its point Σ λ_k (c_k + r_k n) (n fixed:
 /// the boundary's normal velocity is exact), solves the damped normal equations over the 4 #S
 /// unknowns, clamps every radius to [0, max(its radius, 3/4 of its region's directional
