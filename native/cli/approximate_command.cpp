@@ -23,7 +23,8 @@ const char kUsage[] =
     "  --point-pull W  weight of the centre's pull toward its region (regularises tube fits),\n"
     "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
     "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres,\n"
-    "                radii within their bound) toward the input vertices (docs/algorithm.md);\n"
+    "                radii within their bound) to reduce the squared distances between the\n"
+    "                input and the union, both ways (docs/algorithm.md);\n"
     "                default 0 (off); the complex and the hierarchy are unchanged\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
 
@@ -61,9 +62,11 @@ int run_approximate(int argc, char** argv) {
     } catch (const spheremesh::InputError& error) {
       throw spheremesh::InputError(input_path + ": " + error.what());
     }
+    const auto refine_start = std::chrono::steady_clock::now();
     if (refinement.iterations > 0)
       spheremesh::refine_level_spheres(result.prepared.mesh, result.level.vertex_sphere, result.level.sphere_mesh,
                                        refinement);
+    const double refine_ms = milliseconds_since(refine_start);
     const double total_ms = milliseconds_since(start);
     const auto& sm = result.level.sphere_mesh;
 
@@ -79,7 +82,7 @@ int run_approximate(int argc, char** argv) {
                 << " triangles\nhierarchy: " << result.hierarchy.collapse_count()
                 << " collapses, levels " << result.hierarchy.min_spheres() << ".."
                 << result.hierarchy.leaf_count << " spheres\ntime: read " << read_ms
-                << " ms, total " << total_ms << " ms\n";
+                << " ms, refine " << refine_ms << " ms, total " << total_ms << " ms\n";
     }
     return 0;
   });

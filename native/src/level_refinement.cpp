@@ -3,18 +3,41 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_mesh_distance.h"
+#include "spheremesh/triangle_mesh_distance.h"
 
 namespace spheremesh {
 
 namespace {
 
-// The spheres of a primitive (1, 2 or 3) and the weights of its core point over them.
+// Sums over residuals run in parallel over chunks of this many, each chunk summed in order and
+// the chunks' sums added in chunk order: the same bits whatever the number of threads.
+constexpr int kChunkSize = 1024;
+// About this many samples of the union's boundary per evaluation (the union → input term).
+constexpr double kSurfaceSampleBudget = 20000.0;
+
+// One residual ρ of the objective Σ weight · ρ², linearised: it depends on `count` spheres (0:
+// on none, e.g. a vertex at a core point) through their interpolation weights λ_k, with
+// ∂ρ/∂(centre_k, radius_k) = λ_k · jacobian.
+struct Residual {
+  std::array<int, 3> sphere{};
+  std::array<double, 3> lambda{};
+  int count = 0;
+  Eigen::Vector4d jacobian = Eigen::Vector4d::Zero();
+  double value = 0.0, weight = 0.0;
+  double cost = 0.0;   // its term of the objective (weight · value² unless a robust loss)
+  int primitive = -1;  // the nearest primitive (SphereMeshDistance::primitives() numbering)
+};
+
+// The spheres of a primitive (1, 2 or 3).
 int primitive_spheres(const SphereMesh& sphere_mesh, SphereMeshPrimitive primitive, std::array<int, 3>& spheres) {
   if (primitive.kind == PrimitiveKind::sphere) {
     spheres[0] = primitive.index;
@@ -29,6 +52,7 @@ int primitive_spheres(const SphereMesh& sphere_mesh, SphereMeshPrimitive primiti
   return 3;
 }
 
+// The weights of a core point (on the primitive's simplex of centres) over its spheres.
 void core_weights(const SphereMesh& sphere_mesh, int count, const std::array<int, 3>& spheres,
                   const Eigen::Vector3d& core, std::array<double, 3>& weight) {
   if (count == 1) {
@@ -61,14 +85,356 @@ void core_weights(const SphereMesh& sphere_mesh, int count, const std::array<int
   weight = {1.0 - u - v, u, v};
 }
 
-double objective(const SphereMesh& sphere_mesh, const Vertices& points, const Eigen::VectorXd& area) {
-  const SphereMeshDistance to_union(sphere_mesh);
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const double d = to_union.signed_distance(points.row(i).transpose());
-    sum += area[i] * d * d;
+// Σ cost over `residuals`, in fixed chunks (see kChunkSize).
+double cost_sum(const std::vector<Residual>& residuals) {
+  const int count = static_cast<int>(residuals.size());
+  const int chunks = (count + kChunkSize - 1) / kChunkSize;
+  std::vector<double> chunk_sum(chunks, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    double sum = 0.0;
+    for (int i = chunk * kChunkSize; i < std::min(count, (chunk + 1) * kChunkSize); ++i)
+      sum += residuals[i].cost;
+    chunk_sum[chunk] = sum;
   }
+  double sum = 0.0;
+  for (double s : chunk_sum) sum += s;
   return sum;
+}
+
+// Input → union: per vertex i, ρ_i = its signed distance d_i to the union, weight a_i,
+// linearised on its nearest primitive at the nearest interpolated sphere:
+// d = |p − Σ λ_k c_k| − Σ λ_k r_k, so ∂d/∂c_k = −λ_k u, ∂d/∂r_k = −λ_k (u = (p − core) / |p − core|).
+// Fills one residual per vertex (in parallel; each written by one thread). `previous` (the
+// same vertices' residuals before the spheres moved, or empty) gives each search its start.
+void vertex_residuals(const SphereMesh& sphere_mesh, const Vertices& points, const Eigen::VectorXd& area,
+                      const std::vector<Residual>& previous, std::vector<Residual>& residuals) {
+  const SphereMeshDistance to_union(sphere_mesh);
+  const int n = static_cast<int>(points.rows());
+  const bool hinted = static_cast<int>(previous.size()) == n;
+  residuals.assign(n, Residual{});
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    if (!(area[i] > 0.0)) continue;
+    Residual& residual = residuals[i];
+    const Eigen::Vector3d p = points.row(i).transpose();
+    const SphereMeshClosest closest = to_union.closest(p, hinted ? previous[i].primitive : -1);
+    residual.primitive = closest.primitive_number;
+    residual.value = closest.signed_distance;
+    residual.weight = area[i];
+    residual.cost = area[i] * residual.value * residual.value;
+    Eigen::Vector3d direction = p - closest.core_point;
+    const double length = direction.norm();
+    if (!(length > 0.0)) continue;  // at a core point: no direction to linearise along
+    direction /= length;
+    residual.count = primitive_spheres(sphere_mesh, closest.primitive, residual.sphere);
+    core_weights(sphere_mesh, residual.count, residual.sphere, closest.core_point, residual.lambda);
+    residual.jacobian << -direction, -1.0;
+  }
+}
+
+// The union → input term's settings, in the input's units.
+struct SurfaceTerm {
+  double weight = 0.0;     // β; 0 = no term
+  double scale = 0.0;      // σ of the robust loss
+  double tolerance = 0.0;  // a sample deeper than this inside the union is covered
+  int resolution = 2;      // q of surface_samples
+};
+
+// A point of one piece of the union's boundary: x = Σ λ_k (c_k + r_k n) over `count` spheres,
+// for the piece's fixed parameters (λ, and the normal n's place on the piece), `area` the
+// surface it stands for.
+struct SurfaceSample {
+  std::array<int, 3> sphere{};
+  std::array<double, 3> lambda{};
+  int count = 0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double area = 0.0;
+};
+
+// Samples of the pieces whose union holds the union's boundary: every sphere's surface
+// (4q² Fibonacci directions), every edge's lateral cone (q positions × 4q angles), every
+// triangle's two tangent faces (q² sub-triangle centroids each). The layout depends on the
+// complex and q only (a degenerate piece gives samples of no area), so sample j is the same
+// point of the same piece from one evaluation to the next. The caller decides which samples
+// are on the boundary.
+std::vector<SurfaceSample> surface_samples(const SphereMesh& sphere_mesh,
+                                           const std::vector<std::pair<int, int>>& complex_edges, int q) {
+  const Spheres& spheres = sphere_mesh.spheres;
+  const int sphere_count = static_cast<int>(spheres.rows());
+  std::vector<SurfaceSample> samples;
+  const double pi = 3.14159265358979323846, golden_angle = pi * (3.0 - std::sqrt(5.0));
+  const int sphere_directions = 4 * q * q;
+  for (int s = 0; s < sphere_count; ++s) {
+    const double r = spheres(s, 3);
+    for (int m = 0; m < sphere_directions; ++m) {
+      SurfaceSample sample;
+      const double z = 1.0 - (2.0 * m + 1.0) / sphere_directions, ring = std::sqrt(std::max(0.0, 1.0 - z * z));
+      sample.normal << ring * std::cos(m * golden_angle), ring * std::sin(m * golden_angle), z;
+      sample.sphere[0] = s;
+      sample.lambda[0] = 1.0;
+      sample.count = 1;
+      sample.area = 4.0 * pi * r * r / sphere_directions;
+      samples.push_back(sample);
+    }
+  }
+  for (const auto& [a, b] : complex_edges) {
+    const Eigen::Vector3d c0 = spheres.row(a).head<3>().transpose(), c1 = spheres.row(b).head<3>().transpose();
+    const double r0 = spheres(a, 3), r1 = spheres(b, 3), length = (c1 - c0).norm();
+    const int positions = q, angles = 4 * q;
+    if (!(length > std::abs(r0 - r1)) || !(r0 + r1 > 0.0)) {  // one sphere holds the other, or a segment
+      samples.resize(samples.size() + positions * angles);
+      continue;
+    }
+    const Eigen::Vector3d axis = (c1 - c0) / length, across = axis.unitOrthogonal(), third = axis.cross(across);
+    const double sine = (r0 - r1) / length, cosine = std::sqrt(1.0 - sine * sine);
+    for (int i = 0; i < positions; ++i) {
+      const double t = (i + 0.5) / positions, radius = (1.0 - t) * r0 + t * r1;
+      for (int j = 0; j < angles; ++j) {
+        const double phi = 2.0 * pi * (j + 0.5 * (i % 2)) / angles;
+        SurfaceSample sample;
+        sample.normal = sine * axis + cosine * (std::cos(phi) * across + std::sin(phi) * third);
+        sample.sphere = {a, b, 0};
+        sample.lambda = {1.0 - t, t, 0.0};
+        sample.count = 2;
+        sample.area = 2.0 * pi * radius * length * cosine * cosine / (positions * angles);
+        samples.push_back(sample);
+      }
+    }
+  }
+  for (Eigen::Index tri = 0; tri < sphere_mesh.triangles.rows(); ++tri) {
+    const std::array<int, 3> corner = {sphere_mesh.triangles(tri, 0), sphere_mesh.triangles(tri, 1),
+                                       sphere_mesh.triangles(tri, 2)};
+    const Slab faces = slab(spheres.row(corner[0]).transpose(), spheres.row(corner[1]).transpose(),
+                            spheres.row(corner[2]).transpose());
+    if (!faces.has_faces) {  // collinear centres or no common tangent plane: the edges' cones hold it
+      samples.resize(samples.size() + 2 * q * q);
+      continue;
+    }
+    for (double side : {1.0, -1.0}) {
+      const Eigen::Vector3d normal = faces.in_plane_normal + side * faces.out_of_plane * faces.normal;
+      std::array<Eigen::Vector3d, 3> touch;
+      for (int k = 0; k < 3; ++k) touch[k] = spheres.row(corner[k]).head<3>().transpose() + spheres(corner[k], 3) * normal;
+      const double face_area = 0.5 * (touch[1] - touch[0]).cross(touch[2] - touch[0]).norm();
+      const auto add = [&](double u, double v) {
+        SurfaceSample sample;
+        sample.normal = normal;
+        sample.sphere = corner;
+        sample.lambda = {1.0 - u - v, u, v};
+        sample.count = 3;
+        sample.area = face_area / (q * q);
+        samples.push_back(sample);
+      };
+      for (int i = 0; i < q; ++i)
+        for (int j = 0; i + j < q; ++j) {
+          add((i + 1.0 / 3.0) / q, (j + 1.0 / 3.0) / q);
+          if (i + j + 1 < q) add((i + 2.0 / 3.0) / q, (j + 2.0 / 3.0) / q);
+        }
+    }
+  }
+  return samples;
+}
+
+// Union → input: per sample of the union's boundary (surface_samples, dropping those deeper
+// than `tolerance` inside another primitive), ρ = its distance e to the input, with the robust
+// cost β·area·σ²·log(1 + e²/σ²) (≈ β·area·e² for e ≪ σ, bounded growth for far points such as
+// the walls of a hollow shell, which only a flood fill could tell from an open crevice) and its
+// iteratively reweighted weight β·area / (1 + e²/σ²). x moves with the spheres as
+// Σ λ_k (c_k + r_k n) with n held (its normal velocity is exact: n·δc(λ) + δr(λ)), so
+// ∂e/∂c_k = λ_k u, ∂e/∂r_k = λ_k u·n, u = (x − y) / e, y the nearest input point.
+void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance& to_input,
+                       const std::vector<Eigen::Vector3d>& input_normals,
+                       const std::vector<std::pair<int, int>>& complex_edges, const SurfaceTerm& term,
+                       const std::vector<Residual>& previous, std::vector<Residual>& residuals) {
+  residuals.clear();
+  if (!(term.weight > 0.0)) return;
+  const TriangleMesh& input = to_input.mesh();
+  const SphereMeshDistance to_union(sphere_mesh);
+  const std::vector<SurfaceSample> samples = surface_samples(sphere_mesh, complex_edges, term.resolution);
+  const int count = static_cast<int>(samples.size());
+  const bool hinted = static_cast<int>(previous.size()) == count;
+  residuals.assign(count, Residual{});
+  const Spheres& spheres = sphere_mesh.spheres;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < count; ++i) {
+    const SurfaceSample& sample = samples[i];
+    if (!(sample.area > 0.0)) continue;
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for (int k = 0; k < sample.count; ++k)
+      x += sample.lambda[k] *
+           (spheres.row(sample.sphere[k]).head<3>().transpose() + spheres(sample.sphere[k], 3) * sample.normal);
+    if (to_union.signed_distance(x, -term.tolerance) < -term.tolerance) continue;  // covered
+    // Start from the triangle nearest to this sample at the last evaluation: its distance
+    // bounds the search (if nothing is closer, it is the nearest).
+    const int hint = hinted ? previous[i].primitive : -1;
+    TriangleMeshClosest nearest{std::numeric_limits<double>::infinity(), x, -1};
+    if (hint >= 0) {
+      const auto corner = [&](int k) -> Eigen::Vector3d {
+        return input.vertices.row(input.triangles(hint, k)).transpose();
+      };
+      const Eigen::Vector3d on_hint = closest_point_on_triangle(x, corner(0), corner(1), corner(2));
+      nearest = to_input.closest(x, (on_hint - x).norm());
+      if (nearest.triangle < 0) nearest = {(on_hint - x).norm(), on_hint, hint};
+    } else {
+      nearest = to_input.closest(x);
+    }
+    const double e = nearest.distance, ratio = e * e / (term.scale * term.scale);
+    const Eigen::Vector3d u = e > 0.0 ? Eigen::Vector3d((x - nearest.closest_point) / e) : Eigen::Vector3d::Zero();
+    // An inner wall (a hollow shell's, a crevice's): the sample is on one side of the input
+    // (u·N, N its nearest triangle's normal; on a face u = ±N) and the union's boundary faces
+    // the other way (u·n). At an edge or a corner of the input, u·N has the same sign for
+    // every triangle there that the point is nearest to, so the test does not depend on
+    // which one the search returns.
+    if (nearest.triangle >= 0 && u.dot(sample.normal) * u.dot(input_normals[nearest.triangle]) < 0.0) continue;
+    Residual& residual = residuals[i];
+    residual.primitive = nearest.triangle;
+    residual.value = e;
+    residual.weight = term.weight * sample.area / (1.0 + ratio);
+    residual.cost = term.weight * sample.area * term.scale * term.scale * std::log1p(ratio);
+    if (!(e > 0.0)) continue;
+    residual.count = sample.count;
+    residual.sphere = sample.sphere;
+    residual.lambda = sample.lambda;
+    residual.jacobian << u, u.dot(sample.normal);
+  }
+}
+
+// Which 4×4 blocks of the normal matrix can be non-zero: (s, s) and (s, t) for spheres s < t
+// sharing a wire edge or a triangle. Compressed rows: row s lists s, then its t > s, sorted.
+struct BlockPattern {
+  std::vector<int> row_start, column;
+
+  int block(int s, int t) const {  // s <= t, (s, t) in the pattern
+    const auto first = column.begin() + row_start[s], last = column.begin() + row_start[s + 1];
+    return static_cast<int>(std::lower_bound(first, last, t) - column.begin());
+  }
+};
+
+BlockPattern block_pattern(const SphereMesh& sphere_mesh) {
+  const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
+  std::vector<std::vector<int>> neighbours(sphere_count);
+  const auto link = [&](int a, int b) { neighbours[std::min(a, b)].push_back(std::max(a, b)); };
+  for (Eigen::Index e = 0; e < sphere_mesh.edges.rows(); ++e) link(sphere_mesh.edges(e, 0), sphere_mesh.edges(e, 1));
+  for (Eigen::Index t = 0; t < sphere_mesh.triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) link(sphere_mesh.triangles(t, k), sphere_mesh.triangles(t, (k + 1) % 3));
+  BlockPattern pattern;
+  pattern.row_start.push_back(0);
+  for (int s = 0; s < sphere_count; ++s) {
+    std::vector<int>& row = neighbours[s];
+    row.push_back(s);
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    pattern.column.insert(pattern.column.end(), row.begin(), row.end());
+    pattern.row_start.push_back(static_cast<int>(pattern.column.size()));
+  }
+  return pattern;
+}
+
+// Gauss-Newton normal equations J^T W J and gradient J^T W ρ (the objective's half gradient),
+// summed in residual order (deterministic). `blocks` is indexed as the pattern.
+void accumulate_normal_equations(const BlockPattern& pattern, const std::vector<Residual>& residuals,
+                                 std::vector<Eigen::Matrix4d>& blocks, Eigen::VectorXd& gradient) {
+  for (const Residual& residual : residuals) {
+    if (residual.count == 0) continue;
+    const Eigen::Matrix4d outer = residual.weight * residual.jacobian * residual.jacobian.transpose();
+    const Eigen::Vector4d along = residual.weight * residual.value * residual.jacobian;
+    for (int k = 0; k < residual.count; ++k) {
+      const int s = residual.sphere[k];
+      gradient.segment<4>(4 * s) += residual.lambda[k] * along;
+      for (int l = 0; l < residual.count; ++l) {
+        const int t = residual.sphere[l];
+        if (t < s) continue;
+        blocks[pattern.block(s, t)] += (residual.lambda[k] * residual.lambda[l]) * outer;
+      }
+    }
+  }
+}
+
+// The lower triangle of the normal matrix (4 #S square), with `diagonal_extra` added to its
+// diagonal. Every pattern entry is stored (zeros too), so the sparsity pattern is the same at
+// every call and one symbolic analysis serves all factorisations.
+Eigen::SparseMatrix<double> lower_normal_matrix(const BlockPattern& pattern, const std::vector<Eigen::Matrix4d>& blocks,
+                                                const Eigen::VectorXd& diagonal_extra) {
+  const int sphere_count = static_cast<int>(pattern.row_start.size()) - 1;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(16 * pattern.column.size());
+  for (int s = 0; s < sphere_count; ++s) {
+    for (int b = pattern.row_start[s]; b < pattern.row_start[s + 1]; ++b) {
+      const int t = pattern.column[b];
+      for (int row = 0; row < 4; ++row)
+        for (int col = 0; col < 4; ++col) {
+          if (t == s && row < col) continue;
+          double value = blocks[b](row, col);
+          if (t == s && row == col) value += diagonal_extra[4 * s + row];
+          entries.emplace_back(4 * t + row, 4 * s + col, value);
+        }
+    }
+  }
+  Eigen::SparseMatrix<double> matrix(4 * sphere_count, 4 * sphere_count);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  return matrix;
+}
+
+// Per input vertex its barycentric area; per sphere its region's area and its radius bound
+// (3/4 of the region's directional width over its vertices, never below the radius the
+// decimation gave).
+struct RegionMeasures {
+  Eigen::VectorXd vertex_area, region_area, radius_bound;
+};
+
+RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
+                               const SphereMesh& sphere_mesh) {
+  const Eigen::Index n = mesh.vertices.rows();
+  const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
+  RegionMeasures measures;
+  Eigen::VectorXd& area = measures.vertex_area;
+  area = Eigen::VectorXd::Zero(n);
+  measures.region_area = Eigen::VectorXd::Zero(sphere_count);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                          c = mesh.vertices.row(mesh.triangles(t, 2));
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) area[mesh.triangles(t, k)] += third;
+  }
+  std::vector<WidthIntervals> widths(sphere_count, WidthIntervals::empty());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::array<float, kWidthDirectionCount> projections;
+    for (int j = 0; j < kWidthDirectionCount; ++j)
+      projections[j] = static_cast<float>(mesh.vertices.row(i).dot(width_directions()[j].transpose()));
+    widths[vertex_sphere[i]].include(projections);
+    measures.region_area[vertex_sphere[i]] += area[i];
+  }
+  measures.radius_bound.resize(sphere_count);
+  for (int s = 0; s < sphere_count; ++s) {
+    const double width = measures.region_area[s] > 0.0 ? widths[s].width() : 0.0;
+    measures.radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), kRadiusBoundFactor * width);
+  }
+  return measures;
+}
+
+// Unit normal per input triangle (zero for a triangle of no area).
+std::vector<Eigen::Vector3d> triangle_normals(const TriangleMesh& mesh) {
+  std::vector<Eigen::Vector3d> normals(mesh.triangles.rows());
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                          c = mesh.vertices.row(mesh.triangles(t, 2));
+    normals[t] = (b - a).cross(c - a).normalized();
+  }
+  return normals;
+}
+
+// The union → input term's settings for this sphere-mesh and input: a sampling density giving
+// about kSurfaceSampleBudget samples (q from 1 to 4), lengths scaled by the input's diagonal.
+SurfaceTerm surface_term(const LevelRefinementOptions& options, const TriangleMesh& mesh, const SphereMesh& sphere_mesh,
+                         std::size_t complex_edge_count) {
+  const double diagonal = (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
+  SurfaceTerm term;
+  term.weight = options.surface_weight;
+  term.scale = options.surface_scale * diagonal;
+  term.tolerance = 1e-7 * diagonal;
+  const double per_q2 = 4.0 * sphere_mesh.spheres.rows() + 4.0 * complex_edge_count + 2.0 * sphere_mesh.triangles.rows();
+  term.resolution = std::clamp(static_cast<int>(std::sqrt(kSurfaceSampleBudget / std::max(1.0, per_q2))), 1, 4);
+  return term;
 }
 
 }  // namespace
@@ -84,86 +450,93 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
   for (int s : vertex_sphere)
     if (s < 0 || s >= sphere_count) throw InputError("refine_level_spheres: vertex_sphere out of range");
 
-  // Barycentric vertex areas, region areas and radius bounds (3/4 of the region's width over
-  // its vertices, never below the radius the decimation gave).
-  Eigen::VectorXd area = Eigen::VectorXd::Zero(n), region_area = Eigen::VectorXd::Zero(sphere_count);
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
-                          c = mesh.vertices.row(mesh.triangles(t, 2));
-    const double third = (b - a).cross(c - a).norm() / 6.0;
-    for (int k = 0; k < 3; ++k) area[mesh.triangles(t, k)] += third;
-  }
-  std::vector<WidthIntervals> widths(sphere_count, WidthIntervals::empty());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    std::array<float, kWidthDirectionCount> projections;
-    for (int j = 0; j < kWidthDirectionCount; ++j)
-      projections[j] = static_cast<float>(mesh.vertices.row(i).dot(width_directions()[j].transpose()));
-    widths[vertex_sphere[i]].include(projections);
-    region_area[vertex_sphere[i]] += area[i];
-  }
-  Eigen::VectorXd radius_bound(sphere_count);
-  for (int s = 0; s < sphere_count; ++s) {
-    const double width = region_area[s] > 0.0 ? widths[s].width() : 0.0;
-    radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), kRadiusBoundFactor * width);
-  }
+  // Areas and radius bounds of the regions; the complex's edges (the pattern's off-diagonal
+  // blocks); the input's distance tree and normals for the union → input term.
+  const RegionMeasures regions = region_measures(mesh, vertex_sphere, sphere_mesh);
+  const Eigen::VectorXd& area = regions.vertex_area;
+  const Eigen::VectorXd& region_area = regions.region_area;
+  const Eigen::VectorXd& radius_bound = regions.radius_bound;
 
+  // The complex never changes, so neither does the normal matrix's pattern: one symbolic
+  // analysis (fill-reducing ordering) for every factorisation.
   const int unknowns = 4 * sphere_count;
-  double value = objective(sphere_mesh, mesh.vertices, area), damping = 1e-3;
+  const BlockPattern pattern = block_pattern(sphere_mesh);
+  std::vector<Eigen::Matrix4d> blocks(pattern.column.size());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  bool analysed = false;
+
+  // The pull toward the decimation's spheres: Σ_s proximity · area_s · |s − s_original|².
+  const Spheres original = sphere_mesh.spheres;
+  const auto pull_value = [&](const Spheres& spheres) {
+    double sum = 0.0;
+    for (int s = 0; s < sphere_count; ++s)
+      sum += options.proximity * region_area[s] * (spheres.row(s) - original.row(s)).squaredNorm();
+    return sum;
+  };
+
+  std::vector<std::pair<int, int>> complex_edges;
+  for (int s = 0; s < sphere_count; ++s)
+    for (int b = pattern.row_start[s] + 1; b < pattern.row_start[s + 1]; ++b) complex_edges.emplace_back(s, pattern.column[b]);
+  const SurfaceTerm term = surface_term(options, mesh, sphere_mesh, complex_edges.size());
+  const TriangleMeshDistance to_input(mesh);
+  const std::vector<Eigen::Vector3d> input_normals = triangle_normals(mesh);
+
+  struct Evaluation {
+    std::vector<Residual> vertices, surface;
+    double value = 0.0;
+  };
+  const std::vector<Residual> no_hints;
+  const auto evaluate = [&](const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) {
+    vertex_residuals(spheres, mesh.vertices, area, previous ? previous->vertices : no_hints, out.vertices);
+    if (term.weight > 0.0) surface_residuals(spheres, to_input, input_normals, complex_edges, term, previous ? previous->surface : no_hints,
+                                            out.surface);
+    out.value = cost_sum(out.vertices) + cost_sum(out.surface) + pull_value(spheres.spheres);
+  };
+
+  Evaluation current, trial_evaluation;
+  evaluate(sphere_mesh, nullptr, current);
+  double damping = 1e-3;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    // Normal equations of the linearised residuals (each touches at most 3 spheres).
-    const SphereMeshDistance to_union(sphere_mesh);
-    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(unknowns, unknowns);
+    std::fill(blocks.begin(), blocks.end(), Eigen::Matrix4d::Zero());
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unknowns);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!(area[i] > 0.0)) continue;
-      const Eigen::Vector3d p = mesh.vertices.row(i).transpose();
-      const SphereMeshClosest closest = to_union.closest(p);
-      const PrimitiveDistance nearest = distance_to_primitive(sphere_mesh, closest.primitive, p);
-      std::array<int, 3> spheres;
-      std::array<double, 3> weight;
-      const int count = primitive_spheres(sphere_mesh, closest.primitive, spheres);
-      core_weights(sphere_mesh, count, spheres, nearest.core_point, weight);
-      Eigen::Vector3d direction = p - nearest.core_point;
-      const double length = direction.norm();
-      if (!(length > 0.0)) continue;
-      direction /= length;
-      // d = |p − Σ λ_k c_k| − Σ λ_k r_k: ∂d/∂c_k = −λ_k direction, ∂d/∂r_k = −λ_k.
-      std::array<int, 12> index;
-      std::array<double, 12> derivative;
-      int used = 0;
-      for (int k = 0; k < count; ++k) {
-        for (int axis = 0; axis < 3; ++axis) {
-          index[used] = 4 * spheres[k] + axis;
-          derivative[used++] = -weight[k] * direction[axis];
-        }
-        index[used] = 4 * spheres[k] + 3;
-        derivative[used++] = -weight[k];
-      }
-      for (int x = 0; x < used; ++x) {
-        gradient[index[x]] += area[i] * derivative[x] * closest.signed_distance;
-        for (int y = 0; y < used; ++y) normal(index[x], index[y]) += area[i] * derivative[x] * derivative[y];
-      }
-    }
-    const double mean_diagonal = normal.trace() / unknowns;
+    accumulate_normal_equations(pattern, current.vertices, blocks, gradient);
+    accumulate_normal_equations(pattern, current.surface, blocks, gradient);
+    for (int s = 0; s < sphere_count; ++s)
+      gradient.segment<4>(4 * s) +=
+          options.proximity * region_area[s] * (sphere_mesh.spheres.row(s) - original.row(s)).transpose();
+    Eigen::VectorXd normal_diagonal(unknowns);
+    for (int s = 0; s < sphere_count; ++s) normal_diagonal.segment<4>(4 * s) = blocks[pattern.row_start[s]].diagonal();
+    const double mean_diagonal = normal_diagonal.sum() / unknowns;
+
     bool accepted = false;
     for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
-      Eigen::MatrixXd system = normal;
+      Eigen::VectorXd diagonal_extra(unknowns);
       for (int k = 0; k < unknowns; ++k)
-        system(k, k) += damping * (normal(k, k) + 1e-6 * mean_diagonal) + options.proximity * region_area[k / 4];
-      const Eigen::VectorXd step = system.ldlt().solve(-gradient);
-      SphereMesh trial = sphere_mesh;
-      for (int s = 0; s < sphere_count; ++s) {
-        for (int c = 0; c < 4; ++c) trial.spheres(s, c) += step[4 * s + c];
-        trial.spheres(s, 3) = std::clamp(trial.spheres(s, 3), 0.0, radius_bound[s]);
+        diagonal_extra[k] =
+            damping * (normal_diagonal[k] + 1e-6 * mean_diagonal) + options.proximity * region_area[k / 4];
+      const Eigen::SparseMatrix<double> system = lower_normal_matrix(pattern, blocks, diagonal_extra);
+      if (!analysed) {
+        solver.analyzePattern(system);
+        analysed = true;
       }
-      if (!trial.spheres.allFinite()) {
+      solver.factorize(system);
+      Eigen::VectorXd step;
+      if (solver.info() == Eigen::Success) step = solver.solve(-gradient);
+      SphereMesh trial = sphere_mesh;
+      if (step.size() == unknowns) {
+        for (int s = 0; s < sphere_count; ++s) {
+          for (int c = 0; c < 4; ++c) trial.spheres(s, c) += step[4 * s + c];
+          trial.spheres(s, 3) = std::clamp(trial.spheres(s, 3), 0.0, radius_bound[s]);
+        }
+      }
+      if (step.size() != unknowns || !trial.spheres.allFinite()) {
         damping *= 10.0;
         continue;
       }
-      const double trial_value = objective(trial, mesh.vertices, area);
-      if (trial_value < value) {
+      evaluate(trial, &current, trial_evaluation);
+      if (trial_evaluation.value < current.value) {
         sphere_mesh = std::move(trial);
-        value = trial_value;
+        std::swap(current, trial_evaluation);
         damping = std::max(1e-6, damping * 0.3);
         accepted = true;
       } else {
@@ -172,6 +545,7 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
     }
     if (!accepted) break;
   }
+  const double value = current.value;
   return value;
 }
 
