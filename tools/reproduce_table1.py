@@ -86,7 +86,7 @@ def evaluate(tool, mesh, approximation):
     return figures, seconds
 
 
-def measure(tool, mesh, spheres, workdir, refine=0):
+def measure(tool, mesh, spheres, workdir, refine):
     stem = mesh.stem
     sm_path, qem_path = workdir / f"{stem}.json", workdir / f"{stem}_qem.off"
     _, sm_seconds = run([tool, "approximate", mesh, "--spheres", spheres, "--refine", refine, "-o", sm_path])
@@ -172,7 +172,7 @@ def miss_note(name, spheres, paper_name, row):
     return f"- **{name}** ({spheres} spheres): " + "; ".join(parts) + "."
 
 
-def write_report(rows, out, tool):
+def write_report(rows, out, tool, refine):
     lines = [
         "# Table 1 reproduced",
         "",
@@ -185,8 +185,13 @@ def write_report(rows, out, tool):
         "around the worst points; sphere-mesh boundary at 128 cells; see docs/measurement.md). The",
         "sphere-mesh's surface is the outer boundary of its union: enclosed voids (the inside of a",
         "hollow shell of slabs, seen from nowhere outside) are filled; \"SM voids\" gives their share of",
-        "the union's boundary area and how far their walls get from the input. QEM: OpenMesh's",
-        "decimater (quadrics + normal-flip veto) to as many vertices as spheres.",
+        "the union's boundary area and how far their walls get from the input. Sphere-meshes by",
+        f"`spheremesh approximate --refine {refine}`: "
+        + ("the decimation's spheres, then that many steps of the level's last fit against the input"
+           " (docs/algorithm.md)." if refine > 0 else "the decimation's spheres, no last fit."),
+        "QEM: OpenMesh's decimater (quadrics + normal-flip veto) to as many vertices as spheres;",
+        "where the input's holes stall its collapses above that (elephant-with-holes), `spheremesh",
+        "qem` closes them and decimates the closed surface again.",
         "",
         "**Our meshes are not the paper's**: the CGAL data set's camel, elk, hand and elephant have",
         "other resolutions (and possibly other poses or scans) than the paper's (its #V in brackets),",
@@ -238,8 +243,9 @@ def main():
     parser.add_argument("--build", default=str(ROOT / "build"))
     parser.add_argument("--meshes", default=str(pathlib.Path.home() / ".cache/spheremesh/meshes"))
     parser.add_argument("--out", default=str(ROOT / "docs/results.md"))
-    parser.add_argument("--refine", type=int, default=0,
-                        help="spheremesh approximate --refine N (the level's last fit; default 0, off)")
+    parser.add_argument("--refine", type=int, default=8,
+                        help="spheremesh approximate --refine N (the level's last fit; default 8, "
+                             "approximate's own; 0 = the decimation's spheres)")
     args = parser.parse_args()
     tool = pathlib.Path(args.build) / "spheremesh"
     if not tool.is_file():
@@ -252,7 +258,7 @@ def main():
             row = measure(tool, pathlib.Path(args.meshes) / file, spheres, pathlib.Path(tmp), args.refine)
             print(f"  SM {row['sm']}  QEM {row['qem']}", flush=True)
             rows.append((file.rsplit(".", 1)[0], spheres, paper_name, row))
-    write_report(rows, pathlib.Path(args.out), tool)
+    write_report(rows, pathlib.Path(args.out), tool, args.refine)
     print(f"wrote {args.out}")
     return 0
 

@@ -24,8 +24,8 @@ const char kUsage[] =
     "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
     "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres,\n"
     "                radii within their bound) to reduce the squared distances between the\n"
-    "                input and the union, both ways (docs/algorithm.md);\n"
-    "                default 0 (off); the complex and the hierarchy are unchanged\n"
+    "                input and the union, both ways (docs/algorithm.md); default 8,\n"
+    "                0 = the decimation's spheres; the complex and the hierarchy are unchanged\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
@@ -50,7 +50,7 @@ int run_approximate(int argc, char** argv) {
     options.point_pull = args.number("--point-pull", options.point_pull);
     const int spheres = args.integer("--spheres", 0);
     spheremesh::LevelRefinementOptions refinement;
-    refinement.iterations = args.integer("--refine", 0);
+    refinement.iterations = args.integer("--refine", refinement.iterations);
     if (refinement.iterations < 0) throw UsageError("--refine must be at least 0");
 
     const auto start = std::chrono::steady_clock::now();

@@ -54,8 +54,10 @@ class Approximate(unittest.TestCase):
             self.assertEqual(result.returncode, 0, result.stderr)
             outputs.append(result.stdout)
         self.assertEqual(outputs[0], outputs[1])
-        plain = run("approximate", ELEPHANT, "--spheres", "45")
+        plain = run("approximate", ELEPHANT, "--spheres", "45", "--refine", "0")
         self.assertNotEqual(outputs[0], plain.stdout, "--refine moved no sphere")
+        default = run("approximate", ELEPHANT, "--spheres", "45")
+        self.assertNotEqual(default.stdout, plain.stdout, "the default is not refined")
 
     def test_bad_input_is_one_line_naming_the_file(self):
         for args, fragment in [
