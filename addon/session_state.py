@@ -14,6 +14,9 @@ from bpy.app.handlers import persistent
 from . import _spheremesh
 
 HIERARCHY_PROPERTY = "sphere_meshes_hierarchy"
+# Steps of the engine's last fit of a level against the mesh: what `spheremesh approximate`
+# does by default, so the add-on shows the same sphere-mesh.
+LEVEL_REFINE_STEPS = 8
 
 
 class Session:
@@ -21,6 +24,7 @@ class Session:
         self.revision = revision
         self.hierarchy = hierarchy
         self.skinning_solver = None
+        self.last_level = None  # (sphere count, Level): showing and rigging ask for the same one
 
 
 _sessions = {}  # session key -> Session
@@ -61,7 +65,16 @@ def store_hierarchy(obj, session):
     settings = obj.sphere_meshes
     settings.revision += 1
     session.revision = settings.revision
+    session.last_level = None
     obj[HIERARCHY_PROPERTY] = session.hierarchy.to_bytes()
+
+
+def level(session, sphere_count):
+    """The session's level with `sphere_count` spheres, after the engine's last fit; the last
+    one asked for is kept (the fit costs about as much as a rig's weights)."""
+    if session.last_level is None or session.last_level[0] != sphere_count:
+        session.last_level = (sphere_count, session.hierarchy.level(sphere_count, refine=LEVEL_REFINE_STEPS))
+    return session.last_level[1]
 
 
 def skinning_solver(session):

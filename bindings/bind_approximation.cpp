@@ -10,6 +10,7 @@
 #include "spheremesh/decimation.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/hierarchy_file.h"
+#include "spheremesh/level_refinement.h"
 #include "spheremesh/mesh_preparation.h"
 
 namespace py = pybind11;
@@ -83,11 +84,16 @@ PythonHierarchy build(const DoubleArray& vertices, const IntArray& triangles, do
   return result;
 }
 
-PythonLevel level_of(const PythonHierarchy& h, int sphere_count) {
+PythonLevel level_of(const PythonHierarchy& h, int sphere_count, int refine) {
+  if (refine < 0) throw py::value_error("refine must be at least 0");
   PythonLevel result;
   {
     py::gil_scoped_release release;
     result.level = extract_level(h.hierarchy, sphere_count);
+    LevelRefinementOptions refinement;
+    refinement.iterations = refine;
+    if (refine > 0)
+      refine_level_spheres(h.hierarchy.mesh, result.level.vertex_sphere, result.level.sphere_mesh, refinement);
   }
   result.vertex_sphere.resize(static_cast<Eigen::Index>(h.prepared_vertex.size()));
   for (size_t i = 0; i < h.prepared_vertex.size(); ++i) {
@@ -154,7 +160,7 @@ void bind_approximation(py::module_& m) {
       .def_property_readonly("collapse_cost", [](const PythonHierarchy& h) {
         return Eigen::Map<const Eigen::VectorXd>(h.hierarchy.collapse_cost.data(), h.hierarchy.collapse_cost.size()).eval();
       })
-      .def("level", &level_of, py::arg("spheres"))
+      .def("level", &level_of, py::arg("spheres"), py::arg("refine") = 0)
       .def("to_bytes", [](const PythonHierarchy& h) {
         return py::bytes(serialize_hierarchy(h.hierarchy, h.prepared_vertex));
       })
