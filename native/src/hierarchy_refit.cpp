@@ -232,7 +232,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   // subtree first computes its piece of the mesh in the units the hierarchy was built in (the
   // stored similarity, not a new one, so that quadrics and radius bounds are comparable with
   // the recorded ones; the stored importance, not a new one): positions, planes, width
-  // projections. A leaf's state then comes from the decimation's own kernels and a merge is the
+  // projections of its vertices and of its triangles' centroids. A leaf's state then comes from the decimation's own kernels and a merge is the
   // decimation's Q_u + Q_v, merged intervals and fit, so the undeformed mesh gives its spheres
   // bit for bit. Spheres go out in input units by the decimation's arithmetic.
   const LeafKernels& kernels = leaf_kernels();
@@ -255,6 +255,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     buffers.positions.resize(3 * size_t(plan_.max_subtree_vertices));
     buffers.projections.resize(kWidthDirectionCount * size_t(plan_.max_subtree_vertices));
     buffers.planes.resize(kPlaneDoubles * size_t(plan_.max_subtree_triangles));
+    buffers.centroids.resize(kWidthDirectionCount * size_t(plan_.max_subtree_triangles));
     buffers.stack.resize(plan_.max_stack_depth);
     buffers.fits.resize(plan_.max_subtree_slots / 4);
     buffers.slot_centres.resize(3 * size_t(plan_.max_subtree_slots));
@@ -272,6 +273,8 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
       kernels.planes(buffers.positions.data(), piece.triangles.data(), piece.corner_importance.data(), 0,
                      static_cast<int>(piece.triangles.size() / 3), buffers.planes.data());
       kernels.projections(buffers.positions.data(), 0, local_count, buffers.projections.data());
+      kernels.centroid_projections(buffers.projections.data(), piece.triangles.data(), 0,
+                                   static_cast<int>(piece.triangles.size() / 3), buffers.centroids.data());
       const LeafMeshView mesh = {buffers.positions.data(),    piece.triangles.data(),
                                  piece.neighbour_offsets.data(), piece.neighbours.data(),
                                  piece.triangle_offsets.data(),  piece.vertex_corners.data()};
@@ -283,8 +286,8 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
         if (plan_.post_order[k] < leaf_count) {
           NodeState& state = stack[depth++];
           kernels.cell_quadric(mesh, buffers.planes.data(), point_pull, leaf, state.quadric.a);
-          kernels.cell_intervals(mesh, buffers.projections.data(), leaf, state.widths.low.data(),
-                                 state.widths.high.data());
+          kernels.cell_intervals_from_centroids(mesh, buffers.projections.data(), buffers.centroids.data(), leaf,
+                                                state.widths.low.data(), state.widths.high.data());
           ++leaf;
           continue;
         }

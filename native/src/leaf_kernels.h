@@ -54,6 +54,15 @@ struct LeafKernels {
   /// Width intervals (33 lows, 33 highs) of vertex i's barycentric cell.
   void (*cell_intervals)(const LeafMeshView& mesh, const float* projections, int i, float* low,
                          float* high);
+  /// Per triangle of [begin, end) of `triangles`: its centroid's 33 projections, the average of
+  /// its corners' as cell_intervals computes it, into `centroids` (33 floats per triangle).
+  void (*centroid_projections)(const float* projections, const int* triangles, int begin, int end,
+                               float* centroids);
+  /// cell_intervals with the triangles' centroid projections read from `centroids` (made by
+  /// centroid_projections for mesh.triangles) instead of computed at each of their corners:
+  /// the same bits, a third of the additions when every vertex's cell is wanted.
+  void (*cell_intervals_from_centroids)(const LeafMeshView& mesh, const float* projections,
+                                        const float* centroids, int i, float* low, float* high);
   /// Merges the intervals (low, high) with (other_low, other_high), in place, and returns the
   /// width of the result as WidthIntervals::width() does (one pass, no reload: the refit
   /// merges intervals it has just written).

@@ -119,10 +119,26 @@ void projections(const double* vertices, int begin, int end, float* out) {
 // A midpoint's projection (p_i + p_j) / 2 grows with p_j, in floating point too, so the
 // extreme midpoints are those of the extreme neighbours. The lanes go as 32 (a whole number of
 // packets, which Eigen then keeps in registers) plus the last one.
-void cell_intervals(const LeafMeshView& mesh, const float* projections, int i, float* low_out,
-                    float* high_out) {
-  using Head = Eigen::Array<float, kLanes - 1, 1>;
-  constexpr int kLast = kLanes - 1;
+using Head = Eigen::Array<float, kLanes - 1, 1>;
+constexpr int kLast = kLanes - 1;
+
+// A triangle's centroid projections, (p_0 + p_1 + p_2) / 3 in corner order, as the head lanes
+// and the last one.
+struct CentroidLanes {
+  Head head;
+  float last;
+};
+CentroidLanes centroid_of(const float* projections, const int* corner) {
+  auto head = [&](int vertex) { return Eigen::Map<const Head>(projections + kLanes * vertex); };
+  auto last = [&](int vertex) { return projections[kLanes * vertex + kLast]; };
+  return {(head(corner[0]) + head(corner[1]) + head(corner[2])) * (1.0f / 3.0f),
+          (last(corner[0]) + last(corner[1]) + last(corner[2])) * (1.0f / 3.0f)};
+}
+
+// The intervals of vertex i's cell with its triangles' centroids from centroid(t).
+template <typename Centroid>
+void cell_intervals_with(const LeafMeshView& mesh, const float* projections, int i, float* low_out,
+                         float* high_out, const Centroid& centroid) {
   auto head = [&](int vertex) { return Eigen::Map<const Head>(projections + kLanes * vertex); };
   auto last = [&](int vertex) { return projections[kLanes * vertex + kLast]; };
   auto lesser = [](float a, float b) { return a < b ? a : b; };  // as Eigen's min and max
@@ -144,13 +160,13 @@ void cell_intervals(const LeafMeshView& mesh, const float* projections, int i, f
   low_last = lesser(own_last, 0.5f * (own_last + low_last));
   high_last = greater(own_last, 0.5f * (own_last + high_last));
   for (int k = mesh.triangle_offsets[i]; k < mesh.triangle_offsets[i + 1]; ++k) {
-    const int* corner = mesh.triangles + 3 * (mesh.vertex_corners[k] / 3);
-    const Head centroid = (head(corner[0]) + head(corner[1]) + head(corner[2])) * (1.0f / 3.0f);
-    low = low.min(centroid);
-    high = high.max(centroid);
-    const float centroid_last = (last(corner[0]) + last(corner[1]) + last(corner[2])) * (1.0f / 3.0f);
-    low_last = lesser(low_last, centroid_last);
-    high_last = greater(high_last, centroid_last);
+    const int t = mesh.vertex_corners[k] / 3;
+    centroid(t, [&](const auto& centroid_head, float centroid_last) {
+      low = low.min(centroid_head);
+      high = high.max(centroid_head);
+      low_last = lesser(low_last, centroid_last);
+      high_last = greater(high_last, centroid_last);
+    });
   }
   Eigen::Map<Head> low_lanes(low_out), high_lanes(high_out);
   low_lanes = low;
@@ -159,9 +175,31 @@ void cell_intervals(const LeafMeshView& mesh, const float* projections, int i, f
   high_out[kLast] = high_last;
 }
 
+void cell_intervals(const LeafMeshView& mesh, const float* projections, int i, float* low_out,
+                    float* high_out) {
+  cell_intervals_with(mesh, projections, i, low_out, high_out, [&](int t, const auto& use) {
+    const CentroidLanes c = centroid_of(projections, mesh.triangles + 3 * t);
+    use(c.head, c.last);
+  });
+}
+
+void centroid_projections(const float* projections, const int* triangles, int begin, int end,
+                          float* centroids) {
+  for (int t = begin; t < end; ++t) {
+    const CentroidLanes c = centroid_of(projections, triangles + 3 * t);
+    Eigen::Map<Head>(centroids + kLanes * t) = c.head;
+    centroids[kLanes * t + kLast] = c.last;
+  }
+}
+
+void cell_intervals_from_centroids(const LeafMeshView& mesh, const float* projections,
+                                   const float* centroids, int i, float* low_out, float* high_out) {
+  cell_intervals_with(mesh, projections, i, low_out, high_out, [&](int t, const auto& use) {
+    use(Eigen::Map<const Head>(centroids + kLanes * t), centroids[kLanes * t + kLast]);
+  });
+}
+
 double merge_intervals(float* low, float* high, const float* other_low, const float* other_high) {
-  using Head = Eigen::Array<float, kLanes - 1, 1>;
-  constexpr int kLast = kLanes - 1;
   Eigen::Map<Head> low_head(low), high_head(high);
   low_head = low_head.min(Eigen::Map<const Head>(other_low));
   high_head = high_head.max(Eigen::Map<const Head>(other_high));
@@ -298,5 +336,11 @@ int fit_spheres(const FitLanes& in, double* spheres) {
 
 }  // namespace
 
-const LeafKernels leaf_kernels = {&planes, &projections, &cell_intervals, &merge_intervals,
-                                  &cell_quadric, &fit_spheres};
+const LeafKernels leaf_kernels = {&planes,
+                                  &projections,
+                                  &cell_intervals,
+                                  &centroid_projections,
+                                  &cell_intervals_from_centroids,
+                                  &merge_intervals,
+                                  &cell_quadric,
+                                  &fit_spheres};

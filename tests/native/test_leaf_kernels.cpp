@@ -120,6 +120,34 @@ TEST(LeafKernels, MergeIntervalsIsMergeThenWidth) {
   }
 }
 
+// The refit's variant reads each triangle's centroid projections, made once, instead of
+// averaging its corners at each of them: the same bits, in both builds.
+TEST(LeafKernels, CellIntervalsFromCentroidsGiveTheSameBits) {
+  const Fixture f;
+  const int n = static_cast<int>(f.mesh.vertices.rows()), m = static_cast<int>(f.mesh.triangles.rows());
+  const LeafMeshView mesh = {f.mesh.vertices.data(), f.mesh.triangles.data(),
+                             f.adjacency.neighbour_offsets.data(), f.adjacency.neighbours.data(),
+                             f.adjacency.triangle_offsets.data(), f.adjacency.vertex_corners.data()};
+  std::vector<const LeafKernels*> builds = {&baseline_kernel::leaf_kernels};
+  if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) builds.push_back(&avx2_kernel::leaf_kernels);
+  std::vector<float> projections(33 * n);
+  baseline_kernel::leaf_kernels.projections(f.mesh.vertices.data(), 0, n, projections.data());
+  std::vector<float> reference_centroids;
+  for (const LeafKernels* kernels : builds) {
+    std::vector<float> centroids(33 * m);
+    kernels->centroid_projections(projections.data(), f.mesh.triangles.data(), 0, m, centroids.data());
+    if (reference_centroids.empty()) reference_centroids = centroids;
+    ASSERT_EQ(std::memcmp(centroids.data(), reference_centroids.data(), centroids.size() * sizeof(float)), 0);
+    for (int i = 0; i < n; ++i) {
+      float low[2][33], high[2][33];
+      kernels->cell_intervals(mesh, projections.data(), i, low[0], high[0]);
+      kernels->cell_intervals_from_centroids(mesh, projections.data(), centroids.data(), i, low[1], high[1]);
+      ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
+      ASSERT_EQ(std::memcmp(high[0], high[1], sizeof high[0]), 0) << i;
+    }
+  }
+}
+
 TEST(LeafKernels, Avx2BuildGivesTheBaselineBits) {
   if (!avx2_kernel::leaf_kernels_built || !__builtin_cpu_supports("avx2"))
     GTEST_SKIP() << "no AVX2 build or processor";

@@ -107,7 +107,7 @@ class HierarchyRefitter {
   // One thread's buffers for the subtree it evaluates, kept between refits.
   struct SubtreeBuffers {
     std::vector<double> positions, planes;
-    std::vector<float> projections;
+    std::vector<float> projections, centroids;  // per local vertex, per local triangle
     std::vector<NodeState> stack;
     std::vector<FitLanes> fits;         // per group of four slots
     std::vector<double> slot_centres;   // 3 per slot, once fitted
