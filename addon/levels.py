@@ -7,8 +7,8 @@ from . import _spheremesh, display_builder, rig_builder, session_state
 
 def show_level(source, session, sphere_count):
     """Displays the level with `sphere_count` spheres and makes it the current level."""
-    level = session_state.level(session, sphere_count)
     settings = source.sphere_meshes
+    level = session_state.level(session, sphere_count, settings.fit_to_mesh)
     display_builder.build_display(source, level.spheres, level.edges, level.triangles)
     settings.current_level = sphere_count
     settings["level_target"] = sphere_count
@@ -20,7 +20,7 @@ def show_boundary(source, session):
     """Adds the interpolated surface of the current level to the display. It costs a few
     tenths of a second at the default resolution, so it is built only while shown."""
     settings = source.sphere_meshes
-    level = session_state.level(session, settings.current_level)
+    level = session_state.level(session, settings.current_level, settings.fit_to_mesh)
     vertices, triangles = _spheremesh.boundary_mesh(level.spheres, level.edges, level.triangles,
                                                     settings.boundary_resolution)
     display_builder.set_boundary(source, vertices, triangles)
@@ -30,7 +30,7 @@ def rig_level(source, session):
     """Builds the rig of the current level with weights from the session's (cached) solver."""
     settings = source.sphere_meshes
     hierarchy = session.hierarchy
-    level = session_state.level(session, settings.current_level)
+    level = session_state.level(session, settings.current_level, settings.fit_to_mesh)
     solver = session_state.skinning_solver(session)
     primitives, weights = solver.weights(level.spheres, level.edges, level.triangles,
                                          level.prepared_vertex_sphere, hierarchy.prepared_vertices,

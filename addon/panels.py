@@ -25,6 +25,7 @@ class SPHERE_MESHES_PT_main(bpy.types.Panel):
         column.prop(settings, "spheres")
         column.prop(settings, "sigma")
         column.prop(settings, "enrichment")
+        column.prop(settings, "fit_to_mesh")
         compute = layout.operator(operators.SPHERE_MESHES_OT_approximate.bl_idname, text="Compute", icon="PLAY")
         compute.spheres, compute.sigma, compute.enrichment = settings.spheres, settings.sigma, settings.enrichment
 

@@ -46,6 +46,17 @@ def _update_boundary_resolution(settings, context):
         _build_boundary(settings)
 
 
+def _update_fit_to_mesh(settings, context):
+    # The shown level (and its rig) become the fitted or the plain one at once.
+    source = settings.id_data
+    session = session_state.session_of(source)
+    if session is None or not settings.current_level:
+        return
+    levels.show_level(source, session, settings.current_level)
+    if settings.rig is not None:
+        levels.rig_level(source, session)
+
+
 class SphereMeshSettings(bpy.types.PropertyGroup):
     # What to compute.
     spheres: IntProperty(name="Spheres", description="Number of spheres of the approximation",
@@ -56,6 +67,11 @@ class SphereMeshSettings(bpy.types.PropertyGroup):
                               description="Neighbourhood enrichment distance, as a fraction of the "
                                           "bounding-box diagonal (0 = off)",
                               default=0.0, min=0.0, max=1.0, precision=3)
+    fit_to_mesh: BoolProperty(name="Fit to Mesh",
+                              description="Move each level's spheres to fit the mesh more closely, as "
+                                          "the command line does by default (about half a second more "
+                                          "per level on a 40,000-vertex mesh)",
+                              default=False, update=_update_fit_to_mesh)
     max_influences: IntProperty(name="Max Influences",
                                 description="Control primitives per vertex in the rig's weights",
                                 default=4, min=1, max=16)

@@ -14,8 +14,8 @@ from bpy.app.handlers import persistent
 from . import _spheremesh
 
 HIERARCHY_PROPERTY = "sphere_meshes_hierarchy"
-# Steps of the engine's last fit of a level against the mesh: what `spheremesh approximate`
-# does by default, so the add-on shows the same sphere-mesh.
+# Steps of the engine's last fit of a level against the mesh with "Fit to Mesh" on: what
+# `spheremesh approximate` does by default.
 LEVEL_REFINE_STEPS = 8
 
 
@@ -24,7 +24,7 @@ class Session:
         self.revision = revision
         self.hierarchy = hierarchy
         self.skinning_solver = None
-        self.last_level = None  # (sphere count, Level): showing and rigging ask for the same one
+        self.last_level = None  # ((sphere count, fitted), Level): showing and rigging ask for the same one
 
 
 _sessions = {}  # session key -> Session
@@ -69,11 +69,14 @@ def store_hierarchy(obj, session):
     obj[HIERARCHY_PROPERTY] = session.hierarchy.to_bytes()
 
 
-def level(session, sphere_count):
-    """The session's level with `sphere_count` spheres, after the engine's last fit; the last
-    one asked for is kept (the fit costs about as much as a rig's weights)."""
-    if session.last_level is None or session.last_level[0] != sphere_count:
-        session.last_level = (sphere_count, session.hierarchy.level(sphere_count, refine=LEVEL_REFINE_STEPS))
+def level(session, sphere_count, fitted):
+    """The session's level with `sphere_count` spheres, `fitted` to the mesh by the engine's
+    last fit or as the decimation left it; the last one asked for is kept (the fit costs about
+    as much as a rig's weights)."""
+    key = (sphere_count, fitted)
+    if session.last_level is None or session.last_level[0] != key:
+        steps = LEVEL_REFINE_STEPS if fitted else 0
+        session.last_level = (key, session.hierarchy.level(sphere_count, refine=steps))
     return session.last_level[1]
 
 

@@ -49,6 +49,21 @@ assert parts["spheres"].hide_viewport and parts["spheres"].hide_render
 settings.show_spheres = True
 assert not parts["spheres"].hide_viewport
 
+# Fit to Mesh shows the same level with its spheres moved (the engine's last fit), and
+# switching it off brings back the decimation's spheres exactly.
+def shown_sphere_vertices():
+    part = next(obj for obj in collection.objects if obj["sphere_meshes_display"] == "spheres")
+    return np.array([v.co for v in part.data.vertices])
+
+
+plain = shown_sphere_vertices()
+settings.fit_to_mesh = True
+fitted = shown_sphere_vertices()
+assert settings.current_level == 40 and fitted.shape == plain.shape
+assert np.abs(fitted - plain).max() > 1e-4 * slack
+settings.fit_to_mesh = False
+assert np.array_equal(shown_sphere_vertices(), plain)
+
 # A level switch rebuilds the display in the same collection.
 assert bpy.ops.sphere_meshes.set_level(spheres=20) == {"FINISHED"}
 spheres_part = next(obj for obj in collection.objects if obj["sphere_meshes_display"] == "spheres")
