@@ -36,8 +36,17 @@ void check_refit_input(const CollapseHierarchy& hierarchy, const Vertices& verti
     throw InputError("refit: expected " + std::to_string(hierarchy.leaf_count) +
                      " vertices (the hierarchy's mesh), got " + std::to_string(vertices.rows()));
   }
-  // x * 0 is 0 for a finite x and NaN otherwise: one vectorised sum instead of a test per value.
-  if (!((vertices.array() * 0.0).sum() == 0.0)) throw InputError("refit: a vertex coordinate is not finite");
+  // x * 0 is 0 for a finite x and NaN otherwise: vectorised sums (on both cores) instead of a
+  // test per value.
+  constexpr Eigen::Index kChunk = 1 << 14;
+  const Eigen::Index count = vertices.size();
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite)
+  for (Eigen::Index begin = 0; begin < count; begin += kChunk) {
+    const auto part = Eigen::Map<const Eigen::ArrayXd>(vertices.data() + begin, std::min(kChunk, count - begin));
+    finite = finite && (part * 0.0).sum() == 0.0;
+  }
+  if (!finite) throw InputError("refit: a vertex coordinate is not finite");
 }
 
 }  // namespace
