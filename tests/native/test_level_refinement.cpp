@@ -1,6 +1,7 @@
-// refine_level_spheres: the optional last fit of an extracted level against its input.
+// refine_level_spheres: the last fit of an extracted level against its input.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <vector>
 
 #include "closed_form_shapes.h"
@@ -13,16 +14,23 @@ namespace {
 
 const ErrorSampling kSampling{20000, 64};
 
+// A sphere-mesh of lone spheres (x y z r each), no edges or triangles.
+SphereMesh lone_spheres(std::initializer_list<Eigen::Vector4d> spheres) {
+  SphereMesh mesh;
+  mesh.spheres.resize(static_cast<Eigen::Index>(spheres.size()), 4);
+  Eigen::Index row = 0;
+  for (const Eigen::Vector4d& sphere : spheres) mesh.spheres.row(row++) = sphere.transpose();
+  mesh.edges.resize(0, 2);
+  mesh.triangles.resize(0, 3);
+  return mesh;
+}
+
 // One sphere, off centre and too small, against a unit icosphere whose vertices all lie on the
 // unit sphere: with the input → union term alone (no pull, no union → input term) the known
 // answer is the unit sphere itself (objective 0). The measured error must fall with it.
 TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
   const TriangleMesh input = test_shapes::icosphere(3, 1.0);
-  SphereMesh one;
-  one.spheres.resize(1, 4);
-  one.spheres << 0.1, -0.05, 0.0, 0.7;
-  one.edges.resize(0, 2);
-  one.triangles.resize(0, 3);
+  const SphereMesh one = lone_spheres({{0.1, -0.05, 0.0, 0.7}});
   const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
   const ApproximationError before = measure_error(input, one, kSampling);
   LevelRefinementOptions options;
@@ -45,11 +53,7 @@ TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
 // pull toward the start (weight 0.01 of the area) and the icosphere's chord sag (~3e-3).
 TEST(LevelRefinement, ASphereTooLargeShrinksOntoTheSphereItApproximates) {
   const TriangleMesh input = test_shapes::icosphere(3, 1.0);
-  SphereMesh one;
-  one.spheres.resize(1, 4);
-  one.spheres << 0.05, 0.0, -0.03, 1.3;
-  one.edges.resize(0, 2);
-  one.triangles.resize(0, 3);
+  const SphereMesh one = lone_spheres({{0.05, 0.0, -0.03, 1.3}});
   const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
   const ApproximationError before = measure_error(input, one, kSampling);
   LevelRefinementOptions options;
@@ -69,11 +73,7 @@ TEST(LevelRefinement, ASphereTooLargeShrinksOntoTheSphereItApproximates) {
 // term can, and it must pull the bulge in: its farthest point is 0.8 from the input.
 TEST(LevelRefinement, ABulgeNoVertexSeesIsPulledIn) {
   const TriangleMesh input = test_shapes::icosphere(3, 1.0);
-  SphereMesh bulge;
-  bulge.spheres.resize(2, 4);
-  bulge.spheres << 0.0, 0.0, 0.0, 1.0, 1.5, 0.0, 0.0, 0.3;
-  bulge.edges.resize(0, 2);
-  bulge.triangles.resize(0, 3);
+  const SphereMesh bulge = lone_spheres({{0.0, 0.0, 0.0, 1.0}, {1.5, 0.0, 0.0, 0.3}});
   const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
   const ApproximationError before = measure_error(input, bulge, kSampling);
   EXPECT_GT(before.max_approximation_to_input, 0.75);
