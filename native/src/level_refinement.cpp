@@ -13,6 +13,7 @@
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_mesh_distance.h"
 #include "spheremesh/triangle_mesh_distance.h"
+#include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {
 
@@ -396,12 +397,11 @@ RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>&
     const double third = (b - a).cross(c - a).norm() / 6.0;
     for (int k = 0; k < 3; ++k) area[mesh.triangles(t, k)] += third;
   }
+  WidthProjections projections;
+  width_projections(mesh.vertices, projections);
   std::vector<WidthIntervals> widths(sphere_count, WidthIntervals::empty());
   for (Eigen::Index i = 0; i < n; ++i) {
-    std::array<float, kWidthDirectionCount> projections;
-    for (int j = 0; j < kWidthDirectionCount; ++j)
-      projections[j] = static_cast<float>(mesh.vertices.row(i).dot(width_directions()[j].transpose()));
-    widths[vertex_sphere[i]].include(projections);
+    widths[vertex_sphere[i]].include(projections[i]);
     measures.region_area[vertex_sphere[i]] += area[i];
   }
   measures.radius_bound.resize(sphere_count);
@@ -427,7 +427,7 @@ std::vector<Eigen::Vector3d> triangle_normals(const TriangleMesh& mesh) {
 // about kSurfaceSampleBudget samples (q from 1 to 4), lengths scaled by the input's diagonal.
 SurfaceTerm surface_term(const LevelRefinementOptions& options, const TriangleMesh& mesh, const SphereMesh& sphere_mesh,
                          std::size_t complex_edge_count) {
-  const double diagonal = (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
+  const double diagonal = bounding_box_diagonal(mesh.vertices);
   SurfaceTerm term;
   term.weight = options.surface_weight;
   term.scale = options.surface_scale * diagonal;
