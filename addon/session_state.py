@@ -14,9 +14,6 @@ from bpy.app.handlers import persistent
 from . import _spheremesh
 
 HIERARCHY_PROPERTY = "sphere_meshes_hierarchy"
-# Steps of the engine's last fit of a level against the mesh with "Fit to Mesh" on: what
-# `spheremesh approximate` does by default.
-LEVEL_REFINE_STEPS = 8
 
 
 class Session:
@@ -75,7 +72,7 @@ def level(session, sphere_count, fitted):
     as much as a rig's weights)."""
     key = (sphere_count, fitted)
     if session.last_level is None or session.last_level[0] != key:
-        steps = LEVEL_REFINE_STEPS if fitted else 0
+        steps = _spheremesh.LAST_FIT_STEPS if fitted else 0  # as `spheremesh approximate`
         session.last_level = (key, session.hierarchy.level(sphere_count, refine=steps))
     return session.last_level[1]
 

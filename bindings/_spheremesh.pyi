@@ -34,6 +34,9 @@ class Level:
     @property
     def sphere_node(self) -> np.ndarray: """(k,) int32 per sphere: its node in the hierarchy."""
 
+LAST_FIT_STEPS: int
+"""Steps of the level's last fit that `spheremesh approximate` takes by default (`--refine`)."""
+
 class Hierarchy:
     """Whole collapse hierarchy of a triangle mesh; any level is extracted without re-running.
 

@@ -114,6 +114,7 @@ spheremesh::Triangles triangles_from_array(const IntArray& array, const char* wh
 }
 
 void bind_approximation(py::module_& m) {
+  m.attr("LAST_FIT_STEPS") = LevelRefinementOptions().iterations;  // approximate's --refine default
   static py::exception<Cancelled> cancelled(m, "Cancelled", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr error) {
     try {
