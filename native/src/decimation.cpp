@@ -40,7 +40,7 @@ using CandidateQueue = std::priority_queue<Candidate, std::vector<Candidate>, st
 // made next to it later. Pairs with merged partners are purged. Pairs that did not fit cost at
 // least `forgotten_floor`: a remembered pair cheaper than that is the node's best.
 struct PairMemory {
-  static constexpr int kKept = 4;
+  static constexpr int kKept = 8;
   double cost[kKept];
   int partner[kKept];
   int count;
