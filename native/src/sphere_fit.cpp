@@ -23,14 +23,18 @@ struct Ldlt {
 template <int N>
 bool factor(const double (&m)[N][N], Ldlt<N>& f) {
   double d[N];
+  #pragma GCC unroll 4
   for (int j = 0; j < N; ++j) {
     double pivot = m[j][j];
+    #pragma GCC unroll 4
     for (int k = 0; k < j; ++k) pivot -= f.l[j][k] * f.l[j][k] * d[k];
     if (!(pivot > kFitRelativePivot * m[j][j])) return false;
     d[j] = pivot;
     f.inverse_d[j] = 1.0 / pivot;
+    #pragma GCC unroll 4
     for (int i = j + 1; i < N; ++i) {
       double s = m[i][j];
+      #pragma GCC unroll 4
       for (int k = 0; k < j; ++k) s -= f.l[i][k] * f.l[j][k] * d[k];
       f.l[i][j] = s * f.inverse_d[j];
     }
@@ -43,13 +47,17 @@ template <int K, int N>
 void solve(const Ldlt<N>& f, const double (&rhs)[K], double (&x)[K]) {
   static_assert(K <= N);
   double y[K];
+  #pragma GCC unroll 4
   for (int i = 0; i < K; ++i) {
     double s = rhs[i];
+    #pragma GCC unroll 4
     for (int k = 0; k < i; ++k) s -= f.l[i][k] * y[k];
     y[i] = s;
   }
+  #pragma GCC unroll 4
   for (int i = K - 1; i >= 0; --i) {
     double s = y[i] * f.inverse_d[i];
+    #pragma GCC unroll 4
     for (int k = i + 1; k < K; ++k) s -= f.l[k][i] * x[k];
     x[i] = s;
   }
