@@ -23,18 +23,18 @@ struct Ldlt {
 template <int N>
 bool factor(const double (&m)[N][N], Ldlt<N>& f) {
   double d[N];
-  #pragma GCC unroll 4
+#pragma GCC unroll 4
   for (int j = 0; j < N; ++j) {
     double pivot = m[j][j];
-    #pragma GCC unroll 4
+#pragma GCC unroll 4
     for (int k = 0; k < j; ++k) pivot -= f.l[j][k] * f.l[j][k] * d[k];
     if (!(pivot > kFitRelativePivot * m[j][j])) return false;
     d[j] = pivot;
     f.inverse_d[j] = 1.0 / pivot;
-    #pragma GCC unroll 4
+#pragma GCC unroll 4
     for (int i = j + 1; i < N; ++i) {
       double s = m[i][j];
-      #pragma GCC unroll 4
+#pragma GCC unroll 4
       for (int k = 0; k < j; ++k) s -= f.l[i][k] * f.l[j][k] * d[k];
       f.l[i][j] = s * f.inverse_d[j];
     }
@@ -47,17 +47,17 @@ template <int K, int N>
 void solve(const Ldlt<N>& f, const double (&rhs)[K], double (&x)[K]) {
   static_assert(K <= N);
   double y[K];
-  #pragma GCC unroll 4
+#pragma GCC unroll 4
   for (int i = 0; i < K; ++i) {
     double s = rhs[i];
-    #pragma GCC unroll 4
+#pragma GCC unroll 4
     for (int k = 0; k < i; ++k) s -= f.l[i][k] * y[k];
     y[i] = s;
   }
-  #pragma GCC unroll 4
+#pragma GCC unroll 4
   for (int i = K - 1; i >= 0; --i) {
     double s = y[i] * f.inverse_d[i];
-    #pragma GCC unroll 4
+#pragma GCC unroll 4
     for (int k = i + 1; k < K; ++k) s -= f.l[k][i] * x[k];
     x[i] = s;
   }
@@ -88,8 +88,8 @@ SphereFit evaluated(const SphereQuadric& quadric, const Eigen::Vector4d& sphere)
 }
 
 // Centre restricted to u + lambda (v - u), lambda in [0, 1], radius in [0, max_radius].
-SphereFit fit_on_segment(const SphereQuadric& quadric, double max_radius,
-                         const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+SphereFit fit_on_segment(const SphereQuadric& quadric, double max_radius, const Eigen::Vector3d& u,
+                         const Eigen::Vector3d& v) {
   const Eigen::Matrix4d a = quadric.matrix();
   const Eigen::Vector3d mu = v - u;
   const Eigen::Vector4d s0(u.x(), u.y(), u.z(), 0.0);
@@ -139,7 +139,8 @@ SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eige
   const Eigen::Vector3d middle = 0.5 * (u + v);
   const double reach = kFitMaxRelativeReach * ((v - u).norm() + max_radius) + 1e-300;
   auto plausible = [&](const double* centre) {
-    return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).squaredNorm() <= reach * reach;
+    return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).squaredNorm() <=
+           reach * reach;
   };
 
   double s[4];
