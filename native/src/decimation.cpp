@@ -1,7 +1,9 @@
 #include "spheremesh/decimation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <queue>
 #include <string>
@@ -81,6 +83,9 @@ class Decimator {
     memory_.resize(max_nodes);
     neighbours_.resize(max_nodes);
     incident_triangles_.resize(max_nodes);
+    corner_nodes_.resize(mesh.triangles.rows());
+    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+      for (int k = 0; k < 3; ++k) corner_nodes_[t][k] = mesh.triangles(t, k);
     for (int i = 0; i < n; ++i) {
       neighbours_[i].assign(adjacency.neighbours.begin() + adjacency.neighbour_offsets[i],
                             adjacency.neighbours.begin() + adjacency.neighbour_offsets[i + 1]);
@@ -164,16 +169,6 @@ class Decimator {
   static void sort_unique(std::vector<int>& list) {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-
-  int find(int node) {
-    // Path halving over merged_into_: the current node a vertex (or old node) belongs to.
-    while (merged_into_[node] >= 0) {
-      const int next = merged_into_[node];
-      if (merged_into_[next] >= 0) merged_into_[node] = merged_into_[next];
-      node = merged_into_[node];
-    }
-    return node;
   }
 
   SphereFit fit_pair(int u, int v) const {
@@ -273,8 +268,7 @@ class Decimator {
   bool flips_a_triangle(int u, int v, const Eigen::Vector3d& centre) {
     for (const int node : {u, v}) {
       for (const int t : incident_triangles_[node]) {
-        int corner[3];
-        for (int k = 0; k < 3; ++k) corner[k] = find(mesh_.triangles(t, k));
+        const std::array<int, 3>& corner = corner_nodes_[t];
         if (corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) continue;
         int moving = -1, staying = 0;
         for (int k = 0; k < 3; ++k) {
@@ -306,29 +300,35 @@ class Decimator {
     record.children.push_back({u, v});
     record.collapse_cost.push_back(fit.cost);
 
-    // Neighbours of w: those of u and v, renamed in each neighbour's own list.
+    // Neighbours of w: those of u and v, renamed in each neighbour's own list. Lists stay
+    // sorted (w is the largest id yet), so w's is a merge; the buffer keeps u's storage.
+    merge_buffer_.clear();
+    std::set_union(neighbours_[u].begin(), neighbours_[u].end(), neighbours_[v].begin(),
+                   neighbours_[v].end(), std::back_inserter(merge_buffer_));
+    merge_buffer_.erase(std::remove_if(merge_buffer_.begin(), merge_buffer_.end(),
+                                       [&](int x) { return x == u || x == v; }),
+                        merge_buffer_.end());
     std::vector<int>& nw = neighbours_[w];
-    nw = std::move(neighbours_[u]);
-    nw.insert(nw.end(), neighbours_[v].begin(), neighbours_[v].end());
+    nw.swap(merge_buffer_);
+    merge_buffer_.swap(neighbours_[u]);
     std::vector<int>().swap(neighbours_[v]);
-    sort_unique(nw);
-    nw.erase(std::remove_if(nw.begin(), nw.end(), [&](int x) { return x == u || x == v; }), nw.end());
     for (const int x : nw) {
       std::vector<int>& nx = neighbours_[x];
       nx.erase(std::remove_if(nx.begin(), nx.end(), [&](int y) { return y == u || y == v; }), nx.end());
       nx.push_back(w);
     }
-    // Triangles of w: those of u and v that still span three nodes.
+    // Triangles of w: those of u and v, renamed, that still span three nodes. One that held
+    // both u and v degenerates, so none is kept twice.
     std::vector<int>& tw = incident_triangles_[w];
     tw = std::move(incident_triangles_[u]);
     tw.insert(tw.end(), incident_triangles_[v].begin(), incident_triangles_[v].end());
     std::vector<int>().swap(incident_triangles_[v]);
     tw.erase(std::remove_if(tw.begin(), tw.end(), [&](int t) {
-               const int a = find(mesh_.triangles(t, 0)), b = find(mesh_.triangles(t, 1)),
-                         c = find(mesh_.triangles(t, 2));
-               return a == b || b == c || a == c;
+               std::array<int, 3>& corner = corner_nodes_[t];
+               for (int& node : corner)
+                 if (node == u || node == v) node = w;
+               return corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2];
              }), tw.end());
-    sort_unique(tw);
     return w;
   }
 
@@ -347,8 +347,11 @@ class Decimator {
   std::vector<int> merged_into_;  // per node: the node it was merged into, -1 while alive
   std::vector<unsigned> stamp_;   // per node: the stamp of its current queue entry
   std::vector<PairMemory> memory_;
-  std::vector<std::vector<int>> neighbours_;
+  std::vector<std::vector<int>> neighbours_;  // per node, sorted
+  std::vector<int> merge_buffer_;
   std::vector<std::vector<int>> incident_triangles_;  // mesh triangles spanning 3 nodes
+  // Per mesh triangle: the nodes its corners belong to now (kept while it spans three nodes).
+  std::vector<std::array<int, 3>> corner_nodes_;
   CandidateQueue queue_;
 };
 
