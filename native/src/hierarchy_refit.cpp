@@ -337,7 +337,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
           }
         }
         double spheres[16];
-        const int settled = kernels.fit_spheres(lanes, spheres, nullptr);
+        const int settled = kernels.fit_spheres(lanes, spheres);
         for (int lane = 0; lane < 4; ++lane) {
           const int slot = 4 * group + lane;
           if (fits.slot_children[slot][0] == kPadding) continue;

@@ -72,10 +72,9 @@ struct LeafKernels {
                        double* quadric);
   /// fit_sphere() of the four lanes where its answer is the free optimum or the optimum with
   /// the radius clamped to a bound (nearly all merges): spheres[4 k .. 4 k + 3] = lane k's
-  /// x y z r, bit for bit, and when `costs` is not null costs[k] = its cost, bit for bit.
-  /// Returns the mask of the lanes it settled (bit k for lane k); the others need fit_sphere()
-  /// itself.
-  int (*fit_spheres)(const FitLanes& lanes, double* spheres, double* costs);
+  /// x y z r, bit for bit. Returns the mask of the lanes it settled (bit k for lane k); the
+  /// others need fit_sphere() itself.
+  int (*fit_spheres)(const FitLanes& lanes, double* spheres);
 };
 
 namespace baseline_kernel {

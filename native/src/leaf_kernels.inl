@@ -255,9 +255,8 @@ void cell_quadric(const LeafMeshView& mesh, const double* planes, double point_p
 // fit_sphere() (sphere_fit.cpp) four lanes at a time on its two common paths, with its
 // operations in its order: LDL^T of A, the free solve, the plausibility test, and with r
 // clamped to the violated bound the solve with A's leading 3 x 3 factor. A lane whose pivot or
-// test fails is left to fit_sphere(). Costs, when asked for, as fit_sphere() computes them:
-// c - 1/2 b.s at the free optimum, SphereQuadric::clamped_cost() with the radius clamped.
-int fit_spheres(const FitLanes& in, double* spheres, double* costs) {
+// test fails is left to fit_sphere().
+int fit_spheres(const FitLanes& in, double* spheres) {
   using Lane = Eigen::Array4d;
   using Mask = Eigen::Array<bool, 4, 1>;
   auto load = [](const double* lanes) { return Lane(Eigen::Map<const Lane>(lanes)); };
@@ -319,35 +318,17 @@ int fit_spheres(const FitLanes& in, double* spheres, double* costs) {
   solve(3, rhs, clamped);
   const Mask clamped_found = free_found && !inside && plausible(clamped);
 
-  Lane free_cost, clamped_cost;
-  if (costs) {
-    const Lane c = load(in.c);
-    free_cost = c - 0.5 * (b[0] * free[0] + b[1] * free[1] + b[2] * free[2] + b[3] * free[3]);
-    // SphereQuadric::evaluate()'s terms in its order, on the upper triangle a[0..9].
-    const Lane s[4] = {clamped[0], clamped[1], clamped[2], bound};
-    auto a = [&](int k) { return load(in.a[k]); };
-    const Lane quadratic = 0.5 * (a(0) * s[0] * s[0] + a(4) * s[1] * s[1] + a(7) * s[2] * s[2] +
-                                  a(9) * s[3] * s[3]) +
-                           a(1) * s[0] * s[1] + a(2) * s[0] * s[2] + a(3) * s[0] * s[3] +
-                           a(5) * s[1] * s[2] + a(6) * s[1] * s[3] + a(8) * s[2] * s[3];
-    clamped_cost = quadratic - (b[0] * s[0] + b[1] * s[1] + b[2] * s[2] + b[3] * s[3]) + c;
-  }
-
   int settled = 0;
   for (int lane = 0; lane < 4; ++lane) {
     double* sphere = spheres + 4 * lane;
-    double cost;
     if (free_found[lane] && inside[lane]) {
       for (int e = 0; e < 4; ++e) sphere[e] = free[e][lane];
-      cost = costs ? free_cost[lane] : 0.0;
     } else if (clamped_found[lane]) {
       for (int e = 0; e < 3; ++e) sphere[e] = clamped[e][lane];
       sphere[3] = bound[lane];
-      cost = costs ? clamped_cost[lane] : 0.0;
     } else {
       continue;
     }
-    if (costs) costs[lane] = cost > 0.0 ? cost : 0.0;  // NaN to 0, as clamped_cost does
     settled |= 1 << lane;
   }
   return settled;

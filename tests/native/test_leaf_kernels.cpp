@@ -188,7 +188,7 @@ TEST(LeafKernels, Avx2BuildGivesTheBaselineBits) {
   }
 }
 
-// Four lanes at a time, the same spheres and costs as fit_sphere() wherever the kernel settles a lane:
+// Four lanes at a time, the same spheres as fit_sphere() wherever the kernel settles a lane:
 // regions of spheres (free optimum), too small a bound (r clamped to it), inward normals (r
 // clamped to 0), and flat regions, which fit_sphere() leaves to its segment fallback.
 TEST(LeafKernels, FitSpheresGivesFitSphereBits) {
@@ -235,19 +235,15 @@ TEST(LeafKernels, FitSpheresGivesFitSphereBits) {
           lanes.v[e][lane] = p.v[e];
         }
       }
-      double spheres[16], spheres_without_costs[16], costs[4];
-      const int settled = kernels->fit_spheres(lanes, spheres, costs);
-      ASSERT_EQ(kernels->fit_spheres(lanes, spheres_without_costs, nullptr), settled);
+      double spheres[16];
+      const int settled = kernels->fit_spheres(lanes, spheres);
       for (int lane = 0; lane < 4; ++lane) {
         const Problem& p = problems[lane];
         ++lanes_by_kind[p.kind];
         if (!(settled >> lane & 1)) continue;
         ++settled_by_kind[p.kind];
-        const SphereFit expected = fit_sphere(p.quadric, p.max_radius, p.u, p.v);
-        ASSERT_EQ(std::memcmp(expected.sphere.data(), spheres + 4 * lane, 4 * sizeof(double)), 0)
-            << "batch " << batch << " lane " << lane << " kind " << p.kind;
-        ASSERT_EQ(std::memcmp(spheres + 4 * lane, spheres_without_costs + 4 * lane, 4 * sizeof(double)), 0);
-        ASSERT_EQ(std::memcmp(&expected.cost, costs + lane, sizeof(double)), 0)
+        const Eigen::Vector4d expected = fit_sphere(p.quadric, p.max_radius, p.u, p.v).sphere;
+        ASSERT_EQ(std::memcmp(expected.data(), spheres + 4 * lane, 4 * sizeof(double)), 0)
             << "batch " << batch << " lane " << lane << " kind " << p.kind;
       }
     }
