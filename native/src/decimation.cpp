@@ -186,6 +186,17 @@ class Decimator {
   // neighbours learn their pair's cost, so that they need not rescan for it.
   void scan_pairs(int u, bool check_flips, bool is_new = false) {
     forget_pairs(u);
+    // The partners' data is scattered: ask for all of it at once, so that the cache misses
+    // overlap instead of each fit waiting for its own.
+    for (const int v : neighbours_[u]) {
+      const int b = slot_[v];
+      const char* quadric = reinterpret_cast<const char*>(&quadric_[b]);
+      for (size_t offset = 0; offset < sizeof(SphereQuadric); offset += 64) __builtin_prefetch(quadric + offset);
+      const char* width = reinterpret_cast<const char*>(&width_[b]);
+      for (size_t offset = 0; offset < sizeof(WidthIntervals); offset += 64) __builtin_prefetch(width + offset);
+      __builtin_prefetch(&centre_[v]);
+      __builtin_prefetch(&memory_[v]);
+    }
     for (const int v : neighbours_[u]) {
       const SphereFit fit = fit_pair(u, v);
       // A new node's pairs are new to its neighbours too.
