@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "leaf_kernels.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_fit.h"
@@ -173,8 +174,9 @@ class Decimator {
 
   SphereFit fit_pair(int u, int v) const {
     const int a = slot_[u], b = slot_[v];
-    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * merged_width(width_[a], width_[b]),
-                      centre_[u], centre_[v]);
+    const double width = kernels_.merged_width(width_[a].low.data(), width_[a].high.data(),
+                                               width_[b].low.data(), width_[b].high.data());
+    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, centre_[u], centre_[v]);
   }
 
   void push_entry(int u, double cost, int partner) {
@@ -360,6 +362,7 @@ class Decimator {
   std::vector<PairMemory> memory_;
   std::vector<std::vector<int>> neighbours_;  // per node, sorted
   std::vector<int> merge_buffer_;
+  const LeafKernels& kernels_ = leaf_kernels();
   std::vector<std::vector<int>> incident_triangles_;  // mesh triangles spanning 3 nodes
   // Per mesh triangle: the nodes its corners belong to now (kept while it spans three nodes).
   std::vector<std::array<int, 3>> corner_nodes_;

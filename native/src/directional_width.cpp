@@ -55,13 +55,4 @@ double WidthIntervals::width() const {
   return smallest > 0.0f ? smallest : 0.0;
 }
 
-double merged_width(const WidthIntervals& a, const WidthIntervals& b) {
-  float smallest = std::numeric_limits<float>::max();
-#pragma omp simd reduction(min : smallest)
-  for (int j = 0; j < kWidthDirectionCount; ++j) {
-    smallest = lesser(smallest, greater(a.high[j], b.high[j]) - lesser(a.low[j], b.low[j]));
-  }
-  return smallest > 0.0f ? smallest : 0.0;
-}
-
 }  // namespace spheremesh

@@ -67,6 +67,9 @@ struct LeafKernels {
   /// width of the result as WidthIntervals::width() does (one pass, no reload: the refit
   /// merges intervals it has just written).
   double (*merge_intervals)(float* low, float* high, const float* other_low, const float* other_high);
+  /// The width merge_intervals would return, without writing the merge (the decimation scores
+  /// many pairs for each one it merges).
+  double (*merged_width)(const float* low, const float* high, const float* other_low, const float* other_high);
   /// The SQEM of vertex i's cell: 15 doubles in SphereQuadric's order (a, b, c).
   void (*cell_quadric)(const LeafMeshView& mesh, const double* planes, double point_pull, int i,
                        double* quadric);

@@ -209,6 +209,15 @@ double merge_intervals(float* low, float* high, const float* other_low, const fl
   return smallest > 0.0f ? smallest : 0.0;
 }
 
+double merged_width(const float* low, const float* high, const float* other_low, const float* other_high) {
+  const Head merged_low = Eigen::Map<const Head>(low).min(Eigen::Map<const Head>(other_low));
+  const Head merged_high = Eigen::Map<const Head>(high).max(Eigen::Map<const Head>(other_high));
+  const float last_low = other_low[kLast] < low[kLast] ? other_low[kLast] : low[kLast];
+  const float last_high = other_high[kLast] > high[kLast] ? other_high[kLast] : high[kLast];
+  const float smallest = std::min((merged_high - merged_low).minCoeff(), last_high - last_low);
+  return smallest > 0.0f ? smallest : 0.0;
+}
+
 // Q_i = sum over its triangles t (in increasing index) of w_{i,t} Q_t, Q_t the plane's SQEM
 // (sphere_quadric.h: a_k = 2 nb_i nb_j, b = 2 o nb, c = o^2, nb = (n, 1)), then the point pull.
 // Lane by lane, these are the products and sums SphereQuadric::from_plane and operator+= make.
@@ -342,5 +351,6 @@ const LeafKernels leaf_kernels = {&planes,
                                   &centroid_projections,
                                   &cell_intervals_from_centroids,
                                   &merge_intervals,
+                                  &merged_width,
                                   &cell_quadric,
                                   &fit_spheres};

@@ -102,7 +102,8 @@ TEST(LeafKernels, CellQuadricIsTheWeightedSumOfItsPlanes) {
   }
 }
 
-// The refit's fused merge is WidthIntervals::merge followed by width().
+// The refit's fused merge is WidthIntervals::merge followed by width(); the decimation's
+// merged_width is that width, with the intervals left as they were.
 TEST(LeafKernels, MergeIntervalsIsMergeThenWidth) {
   const Fixture f;
   WidthProjections projections;
@@ -111,12 +112,17 @@ TEST(LeafKernels, MergeIntervalsIsMergeThenWidth) {
   for (int i = 0; i + 1 < n; ++i) {
     WidthIntervals expected = vertex_width(f.mesh, f.adjacency, projections, i);
     const WidthIntervals other = vertex_width(f.mesh, f.adjacency, projections, (7 * i + 3) % n);
+    const WidthIntervals unmerged = expected;
     WidthIntervals merged = expected;
+    const double merged_width = leaf_kernels().merged_width(
+        merged.low.data(), merged.high.data(), other.low.data(), other.high.data());
+    ASSERT_EQ(std::memcmp(&merged, &unmerged, sizeof merged), 0) << i;
     const double width = leaf_kernels().merge_intervals(merged.low.data(), merged.high.data(),
                                                         other.low.data(), other.high.data());
     expected.merge(other);
     ASSERT_EQ(std::memcmp(&merged, &expected, sizeof merged), 0) << i;
     ASSERT_EQ(width, expected.width()) << i;
+    ASSERT_EQ(merged_width, width) << i;
   }
 }
 

@@ -31,9 +31,6 @@ struct WidthIntervals {
   double width() const;
 };
 
-/// The width of the union of two regions, without forming it (the collapse loop's hot path).
-double merged_width(const WidthIntervals& a, const WidthIntervals& b);
-
 /// The bound on a region's sphere radius: 3/4 of its directional width.
 constexpr double kRadiusBoundFactor = 0.75;
 
