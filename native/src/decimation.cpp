@@ -70,8 +70,8 @@ class Decimator {
     const int n = static_cast<int>(mesh.vertices.rows());
     const int max_nodes = 2 * n;
     leaf_count_ = n;
-    // Quadrics and intervals by slot: a merged node takes its first child's, so they need
-    // #V entries, not 2 #V, and the new node's stay where its child's were just read.
+    // Quadrics, intervals and pair memories by slot: a merged node takes its first child's, so
+    // they need #V entries, not 2 #V, and the new node's stay where its child's were just read.
     quadric_ = vertex_quadrics(mesh, adjacency, importance, options.point_pull);
     width_ = vertex_widths(mesh, adjacency);
     slot_.resize(max_nodes);
@@ -81,7 +81,7 @@ class Decimator {
     for (int i = 0; i < n; ++i) centre_[i] = mesh.vertices.row(i).transpose();
     merged_into_.assign(max_nodes, -1);
     stamp_.assign(max_nodes, 0);
-    memory_.resize(max_nodes);
+    memory_.resize(n);
     neighbours_.resize(max_nodes);
     incident_triangles_.resize(max_nodes);
     corner_nodes_.resize(mesh.triangles.rows());
@@ -179,6 +179,9 @@ class Decimator {
     return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, centre_[u], centre_[v]);
   }
 
+  PairMemory& memory_of(int node) { return memory_[slot_[node]]; }
+  const PairMemory& memory_of(int node) const { return memory_[slot_[node]]; }
+
   void push_entry(int u, double cost, int partner) {
     queue_.push({cost, u, partner, ++stamp_[u]});
   }
@@ -197,7 +200,7 @@ class Decimator {
       const char* width = reinterpret_cast<const char*>(&width_[b]);
       for (size_t offset = 0; offset < sizeof(WidthIntervals); offset += 64) __builtin_prefetch(width + offset);
       __builtin_prefetch(&centre_[v]);
-      __builtin_prefetch(&memory_[v]);
+      __builtin_prefetch(&memory_[b]);
     }
     for (const int v : neighbours_[u]) {
       const SphereFit fit = fit_pair(u, v);
@@ -205,7 +208,7 @@ class Decimator {
       if (is_new) remember_pair(v, fit.cost, u);
       if (check_flips && fit.cost < worst_remembered(u) &&
           flips_a_triangle(u, v, fit.sphere.head<3>())) {
-        memory_[u].flips_skipped = true;
+        memory_of(u).flips_skipped = true;
         continue;
       }
       remember_pair(u, fit.cost, v);
@@ -214,20 +217,21 @@ class Decimator {
   }
 
   void forget_pairs(int u) {
-    memory_[u].count = 0;
-    memory_[u].forgotten_floor = std::numeric_limits<double>::infinity();
-    memory_[u].flips_skipped = false;
+    PairMemory& memory = memory_of(u);
+    memory.count = 0;
+    memory.forgotten_floor = std::numeric_limits<double>::infinity();
+    memory.flips_skipped = false;
   }
 
   double worst_remembered(int u) const {
-    const PairMemory& memory = memory_[u];
+    const PairMemory& memory = memory_of(u);
     return memory.count < PairMemory::kKept ? std::numeric_limits<double>::infinity()
                                             : memory.cost[PairMemory::kKept - 1];
   }
 
   // Drops remembered pairs whose partner has been merged away, keeping the order.
   void purge_merged(int u) {
-    PairMemory& memory = memory_[u];
+    PairMemory& memory = memory_of(u);
     int kept = 0;
     for (int i = 0; i < memory.count; ++i) {
       if (merged_into_[memory.partner[i]] >= 0) continue;
@@ -240,7 +244,7 @@ class Decimator {
   // Keeps (cost, v) among u's cheapest pairs; the first met wins a tie. Merged partners are
   // purged only when room is needed (every reader purges first): the same pairs are kept.
   void remember_pair(int u, double cost, int v) {
-    PairMemory& memory = memory_[u];
+    PairMemory& memory = memory_of(u);
     if (memory.count == PairMemory::kKept) purge_merged(u);
     if (memory.count == PairMemory::kKept) {
       const double dropped = std::max(cost, memory.cost[PairMemory::kKept - 1]);
@@ -258,7 +262,8 @@ class Decimator {
   }
 
   void push_remembered_best(int u) {
-    if (memory_[u].count > 0) push_entry(u, memory_[u].cost[0], memory_[u].partner[0]);
+    const PairMemory& memory = memory_of(u);
+    if (memory.count > 0) push_entry(u, memory.cost[0], memory.partner[0]);
     else ++stamp_[u];
   }
 
@@ -267,7 +272,7 @@ class Decimator {
   // otherwise, rescan.
   void rescore(int u) {
     purge_merged(u);
-    const PairMemory& memory = memory_[u];
+    const PairMemory& memory = memory_of(u);
     const bool known = memory.count > 0 && memory.cost[0] < memory.forgotten_floor;
     const bool nothing_left = memory.count == 0 && memory.forgotten_floor == std::numeric_limits<double>::infinity();
     if (memory.flips_skipped || !(known || nothing_left)) {
@@ -359,7 +364,7 @@ class Decimator {
   std::vector<double> radius_;
   std::vector<int> merged_into_;  // per node: the node it was merged into, -1 while alive
   std::vector<unsigned> stamp_;   // per node: the stamp of its current queue entry
-  std::vector<PairMemory> memory_;
+  std::vector<PairMemory> memory_;  // by slot (a merged node's is never read again)
   std::vector<std::vector<int>> neighbours_;  // per node, sorted
   std::vector<int> merge_buffer_;
   const LeafKernels& kernels_ = leaf_kernels();
