@@ -70,7 +70,7 @@ class Decimator {
     const int n = static_cast<int>(mesh.vertices.rows());
     const int max_nodes = 2 * n;
     leaf_count_ = n;
-    // Quadrics, intervals and pair memories by slot: a merged node takes its first child's, so
+    // Quadrics, intervals, pair memories and lists by slot: a merged node takes its first child's, so
     // they need #V entries, not 2 #V, and the new node's stay where its child's were just read.
     quadric_ = vertex_quadrics(mesh, adjacency, importance, options.point_pull);
     width_ = vertex_widths(mesh, adjacency);
@@ -82,8 +82,8 @@ class Decimator {
     merged_into_.assign(max_nodes, -1);
     stamp_.assign(max_nodes, 0);
     memory_.resize(n);
-    neighbours_.resize(max_nodes);
-    incident_triangles_.resize(max_nodes);
+    neighbours_.resize(n);
+    incident_triangles_.resize(n);
     corner_nodes_.resize(mesh.triangles.rows());
     for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
       for (int k = 0; k < 3; ++k) corner_nodes_[t][k] = mesh.triangles(t, k);
@@ -112,7 +112,7 @@ class Decimator {
     for (int u = 0; u < node_count_; ++u) {
       if (merged_into_[u] >= 0) continue;
       forget_pairs(u);
-      for (const int v : neighbours_[u])
+      for (const int v : neighbours_of(u))
         if (v > u) pairs.emplace_back(u, v);
     }
     // Scoring is independent per pair (both cores); remembering is in order (deterministic).
@@ -179,6 +179,7 @@ class Decimator {
     return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, centre_[u], centre_[v]);
   }
 
+  std::vector<int>& neighbours_of(int node) { return neighbours_[slot_[node]]; }
   PairMemory& memory_of(int node) { return memory_[slot_[node]]; }
   const PairMemory& memory_of(int node) const { return memory_[slot_[node]]; }
 
@@ -193,7 +194,7 @@ class Decimator {
     forget_pairs(u);
     // The partners' data is scattered: ask for all of it at once, so that the cache misses
     // overlap instead of each fit waiting for its own.
-    for (const int v : neighbours_[u]) {
+    for (const int v : neighbours_of(u)) {
       const int b = slot_[v];
       const char* quadric = reinterpret_cast<const char*>(&quadric_[b]);
       for (size_t offset = 0; offset < sizeof(SphereQuadric); offset += 64) __builtin_prefetch(quadric + offset);
@@ -202,7 +203,7 @@ class Decimator {
       __builtin_prefetch(&centre_[v]);
       __builtin_prefetch(&memory_[b]);
     }
-    for (const int v : neighbours_[u]) {
+    for (const int v : neighbours_of(u)) {
       const SphereFit fit = fit_pair(u, v);
       // A new node's pairs are new to its neighbours too.
       if (is_new) remember_pair(v, fit.cost, u);
@@ -285,7 +286,7 @@ class Decimator {
   // Would moving u and v to `centre` turn a surviving triangle of the complex over?
   bool flips_a_triangle(int u, int v, const Eigen::Vector3d& centre) {
     for (const int node : {u, v}) {
-      for (const int t : incident_triangles_[node]) {
+      for (const int t : incident_triangles_[slot_[node]]) {
         const std::array<int, 3>& corner = corner_nodes_[t];
         if (corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) continue;
         int moving = -1, staying = 0;
@@ -319,28 +320,28 @@ class Decimator {
     record.collapse_cost.push_back(fit.cost);
 
     // Neighbours of w: those of u and v, renamed in each neighbour's own list. Lists stay
-    // sorted (w is the largest id yet), so w's is a merge; the buffer keeps u's storage.
+    // sorted (w is the largest id yet), so w's is a merge, into u's slot (w's now); the buffer
+    // keeps u's old storage.
+    std::vector<int>& nw = neighbours_[slot];
+    std::vector<int>& nv = neighbours_[slot_[v]];
     merge_buffer_.clear();
-    std::set_union(neighbours_[u].begin(), neighbours_[u].end(), neighbours_[v].begin(),
-                   neighbours_[v].end(), std::back_inserter(merge_buffer_));
+    std::set_union(nw.begin(), nw.end(), nv.begin(), nv.end(), std::back_inserter(merge_buffer_));
     merge_buffer_.erase(std::remove_if(merge_buffer_.begin(), merge_buffer_.end(),
                                        [&](int x) { return x == u || x == v; }),
                         merge_buffer_.end());
-    std::vector<int>& nw = neighbours_[w];
     nw.swap(merge_buffer_);
-    merge_buffer_.swap(neighbours_[u]);
-    std::vector<int>().swap(neighbours_[v]);
+    std::vector<int>().swap(nv);
     for (const int x : nw) {
-      std::vector<int>& nx = neighbours_[x];
+      std::vector<int>& nx = neighbours_of(x);
       nx.erase(std::remove_if(nx.begin(), nx.end(), [&](int y) { return y == u || y == v; }), nx.end());
       nx.push_back(w);
     }
     // Triangles of w: those of u and v, renamed, that still span three nodes. One that held
     // both u and v degenerates, so none is kept twice.
-    std::vector<int>& tw = incident_triangles_[w];
-    tw = std::move(incident_triangles_[u]);
-    tw.insert(tw.end(), incident_triangles_[v].begin(), incident_triangles_[v].end());
-    std::vector<int>().swap(incident_triangles_[v]);
+    std::vector<int>& tw = incident_triangles_[slot];
+    std::vector<int>& tv = incident_triangles_[slot_[v]];
+    tw.insert(tw.end(), tv.begin(), tv.end());
+    std::vector<int>().swap(tv);
     tw.erase(std::remove_if(tw.begin(), tw.end(), [&](int t) {
                std::array<int, 3>& corner = corner_nodes_[t];
                for (int& node : corner)
@@ -365,10 +366,10 @@ class Decimator {
   std::vector<int> merged_into_;  // per node: the node it was merged into, -1 while alive
   std::vector<unsigned> stamp_;   // per node: the stamp of its current queue entry
   std::vector<PairMemory> memory_;  // by slot (a merged node's is never read again)
-  std::vector<std::vector<int>> neighbours_;  // per node, sorted
+  std::vector<std::vector<int>> neighbours_;  // by slot, sorted
   std::vector<int> merge_buffer_;
   const LeafKernels& kernels_ = leaf_kernels();
-  std::vector<std::vector<int>> incident_triangles_;  // mesh triangles spanning 3 nodes
+  std::vector<std::vector<int>> incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
   // Per mesh triangle: the nodes its corners belong to now (kept while it spans three nodes).
   std::vector<std::array<int, 3>> corner_nodes_;
   CandidateQueue queue_;
