@@ -79,6 +79,7 @@ class Decimator {
     centre_.resize(max_nodes);
     radius_.assign(max_nodes, 0.0);
     for (int i = 0; i < n; ++i) centre_[i] = mesh.vertices.row(i).transpose();
+    slot_centre_.assign(centre_.begin(), centre_.begin() + n);
     merged_into_.assign(max_nodes, -1);
     stamp_.assign(max_nodes, 0);
     memory_.resize(n);
@@ -176,7 +177,7 @@ class Decimator {
     const int a = slot_[u], b = slot_[v];
     const double width = kernels_.merged_width(width_[a].low.data(), width_[a].high.data(),
                                                width_[b].low.data(), width_[b].high.data());
-    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, centre_[u], centre_[v]);
+    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, slot_centre_[a], slot_centre_[b]);
   }
 
   std::vector<int>& neighbours_of(int node) { return neighbours_[slot_[node]]; }
@@ -200,7 +201,7 @@ class Decimator {
       for (size_t offset = 0; offset < sizeof(SphereQuadric); offset += 64) __builtin_prefetch(quadric + offset);
       const char* width = reinterpret_cast<const char*>(&width_[b]);
       for (size_t offset = 0; offset < sizeof(WidthIntervals); offset += 64) __builtin_prefetch(width + offset);
-      __builtin_prefetch(&centre_[v]);
+      __builtin_prefetch(&slot_centre_[b]);
       __builtin_prefetch(&memory_[b]);
     }
     for (const int v : neighbours_of(u)) {
@@ -297,9 +298,10 @@ class Decimator {
           }
         }
         if (staying < 0 || moving < 0) continue;
-        const Eigen::Vector3d& a = centre_[corner[(moving + 1) % 3]];
-        const Eigen::Vector3d& b = centre_[corner[(moving + 2) % 3]];
-        const Eigen::Vector3d before = (a - centre_[corner[moving]]).cross(b - centre_[corner[moving]]);
+        const Eigen::Vector3d& a = slot_centre_[slot_[corner[(moving + 1) % 3]]];
+        const Eigen::Vector3d& b = slot_centre_[slot_[corner[(moving + 2) % 3]]];
+        const Eigen::Vector3d& c = slot_centre_[slot_[corner[moving]]];
+        const Eigen::Vector3d before = (a - c).cross(b - c);
         const Eigen::Vector3d after = (a - centre).cross(b - centre);
         if (before.dot(after) < 0.0) return true;
       }
@@ -312,7 +314,7 @@ class Decimator {
     const int slot = slot_[w] = slot_[u];
     quadric_[slot] += quadric_[slot_[v]];
     width_[slot].merge(width_[slot_[v]]);
-    centre_[w] = fit.sphere.head<3>();
+    centre_[w] = slot_centre_[slot] = fit.sphere.head<3>();
     radius_[w] = fit.sphere[3];
     merged_into_[u] = merged_into_[v] = w;
     --alive_count_;
@@ -361,7 +363,8 @@ class Decimator {
   std::vector<int> slot_;  // per node: where its quadric and intervals are
   std::vector<SphereQuadric> quadric_;
   std::vector<WidthIntervals> width_;
-  std::vector<Eigen::Vector3d> centre_;
+  std::vector<Eigen::Vector3d> centre_;       // per node (the output)
+  std::vector<Eigen::Vector3d> slot_centre_;  // by slot: the alive nodes', beside their quadrics
   std::vector<double> radius_;
   std::vector<int> merged_into_;  // per node: the node it was merged into, -1 while alive
   std::vector<unsigned> stamp_;   // per node: the stamp of its current queue entry
