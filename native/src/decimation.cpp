@@ -70,8 +70,9 @@ class Decimator {
     const int n = static_cast<int>(mesh.vertices.rows());
     const int max_nodes = 2 * n;
     leaf_count_ = n;
-    // Quadrics, intervals, pair memories and lists by slot: a merged node takes its first child's, so
-    // they need #V entries, not 2 #V, and the new node's stay where its child's were just read.
+    // Quadrics, intervals, pair memories and lists by slot: a merged node takes its first
+    // child's, so they need #V entries, not 2 #V, and the new node's stay where its child's were
+    // just read.
     quadric_ = vertex_quadrics(mesh, adjacency, importance, options.point_pull);
     width_ = vertex_widths(mesh, adjacency);
     slot_.resize(max_nodes);
