@@ -178,7 +178,8 @@ class Decimator {
     const int a = slot_[u], b = slot_[v];
     const double width = kernels_.merged_width(width_[a].low.data(), width_[a].high.data(),
                                                width_[b].low.data(), width_[b].high.data());
-    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, slot_centre_[a], slot_centre_[b]);
+    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, slot_centre_[a],
+                      slot_centre_[b]);
   }
 
   std::vector<int>& neighbours_of(int node) { return neighbours_[slot_[node]]; }
@@ -196,14 +197,16 @@ class Decimator {
     forget_pairs(u);
     // The partners' data is scattered: ask for all of it at once, so that the cache misses
     // overlap instead of each fit waiting for its own.
+    const auto prefetch = [](const auto& object) {
+      const char* bytes = reinterpret_cast<const char*>(&object);
+      for (size_t offset = 0; offset < sizeof(object); offset += 64) __builtin_prefetch(bytes + offset);
+    };
     for (const int v : neighbours_of(u)) {
       const int b = slot_[v];
-      const char* quadric = reinterpret_cast<const char*>(&quadric_[b]);
-      for (size_t offset = 0; offset < sizeof(SphereQuadric); offset += 64) __builtin_prefetch(quadric + offset);
-      const char* width = reinterpret_cast<const char*>(&width_[b]);
-      for (size_t offset = 0; offset < sizeof(WidthIntervals); offset += 64) __builtin_prefetch(width + offset);
-      __builtin_prefetch(&slot_centre_[b]);
-      __builtin_prefetch(&memory_[b]);
+      prefetch(quadric_[b]);
+      prefetch(width_[b]);
+      prefetch(slot_centre_[b]);
+      prefetch(memory_[b]);
     }
     for (const int v : neighbours_of(u)) {
       const SphereFit fit = fit_pair(u, v);
