@@ -377,14 +377,14 @@ Eigen::SparseMatrix<double> lower_normal_matrix(const BlockPattern& pattern, con
 }
 
 // Per input vertex its barycentric area; per sphere its region's area and its radius bound
-// (3/4 of the region's directional width over its vertices, never below the radius the
-// decimation gave).
+// (`bound_factor` times the region's directional width over its vertices, never below the
+// radius the decimation gave).
 struct RegionMeasures {
   Eigen::VectorXd vertex_area, region_area, radius_bound;
 };
 
 RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
-                               const SphereMesh& sphere_mesh) {
+                               const SphereMesh& sphere_mesh, double bound_factor) {
   const Eigen::Index n = mesh.vertices.rows();
   const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
   RegionMeasures measures;
@@ -407,7 +407,7 @@ RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>&
   measures.radius_bound.resize(sphere_count);
   for (int s = 0; s < sphere_count; ++s) {
     const double width = measures.region_area[s] > 0.0 ? widths[s].width() : 0.0;
-    measures.radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), kRadiusBoundFactor * width);
+    measures.radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), bound_factor * width);
   }
   return measures;
 }
@@ -449,10 +449,18 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
     throw InputError("refine_level_spheres: vertex_sphere must have one entry per mesh vertex");
   for (int s : vertex_sphere)
     if (s < 0 || s >= sphere_count) throw InputError("refine_level_spheres: vertex_sphere out of range");
+  const auto non_negative = [](double x) { return x >= 0.0 && std::isfinite(x); };
+  if (options.iterations < 0 || !non_negative(options.proximity) || !non_negative(options.surface_weight) ||
+      !(options.surface_scale > 0.0 && std::isfinite(options.surface_scale)) ||
+      !non_negative(options.radius_bound_factor))
+    throw InputError(
+        "refine_level_spheres: iterations, proximity, surface_weight and radius_bound_factor must be "
+        "finite and >= 0, surface_scale finite and > 0");
 
   // Areas and radius bounds of the regions; the complex's edges (the pattern's off-diagonal
   // blocks); the input's distance tree and normals for the union → input term.
-  const RegionMeasures regions = region_measures(mesh, vertex_sphere, sphere_mesh);
+  const RegionMeasures regions =
+      region_measures(mesh, vertex_sphere, sphere_mesh, options.radius_bound_factor);
   const Eigen::VectorXd& area = regions.vertex_area;
   const Eigen::VectorXd& region_area = regions.region_area;
   const Eigen::VectorXd& radius_bound = regions.radius_bound;

@@ -47,6 +47,66 @@ TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
   EXPECT_LT(after.mean_input_to_approximation, 0.1 * before.mean_input_to_approximation);
 }
 
+// The cap z > 0.9 of a unit icosphere: its vertices lie on the unit sphere, and its
+// directional width is about 0.1 (its depth along z).
+TriangleMesh unit_sphere_cap() {
+  const TriangleMesh sphere = test_shapes::icosphere(4, 1.0);
+  std::vector<int> index(sphere.vertices.rows(), -1);
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  for (Eigen::Index t = 0; t < sphere.triangles.rows(); ++t) {
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) inside = inside && sphere.vertices(sphere.triangles(t, k), 2) > 0.9;
+    if (!inside) continue;
+    Eigen::Vector3i triangle;
+    for (int k = 0; k < 3; ++k) {
+      int& i = index[sphere.triangles(t, k)];
+      if (i < 0) {
+        i = static_cast<int>(vertices.size());
+        vertices.push_back(sphere.vertices.row(sphere.triangles(t, k)).transpose());
+      }
+      triangle[k] = i;
+    }
+    triangles.push_back(triangle);
+  }
+  TriangleMesh cap;
+  cap.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (size_t i = 0; i < vertices.size(); ++i) cap.vertices.row(i) = vertices[i].transpose();
+  cap.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (size_t t = 0; t < triangles.size(); ++t) cap.triangles.row(t) = triangles[t].transpose();
+  return cap;
+}
+
+// A small sphere under the cap: the answer is the unit sphere (input → union term alone), a
+// radius ten times the cap's width. radius_bound_factor 0.75 (the decimation's bound) keeps it
+// at 0.75 W̃; a loose factor lets it get there.
+TEST(LevelRefinement, RadiusBoundFactorBoundsTheRadiusByTheRegionsWidth) {
+  const TriangleMesh cap = unit_sphere_cap();
+  ASSERT_GT(cap.triangles.rows(), 20);
+  const double depth = 1.0 - cap.vertices.col(2).minCoeff();
+  ASSERT_LT(depth, 0.11);
+  const SphereMesh small = lone_spheres({{0.0, 0.0, 0.8, 0.05}});
+  const std::vector<int> vertex_sphere(cap.vertices.rows(), 0);
+  LevelRefinementOptions options;
+  options.iterations = 30;
+  options.proximity = 0.0;
+  options.surface_weight = 0.0;
+  for (const double factor : {0.75, 20.0}) {
+    options.radius_bound_factor = factor;
+    SphereMesh refined = small;
+    refine_level_spheres(cap, vertex_sphere, refined, options);
+    if (factor < 1.0) {
+      EXPECT_LE(refined.spheres(0, 3), 0.75 * depth + 1e-9);
+    } else {
+      EXPECT_NEAR(refined.spheres(0, 3), 1.0, 1e-2);
+      EXPECT_LT(refined.spheres.row(0).head<3>().norm(), 1e-2);
+    }
+  }
+  options.radius_bound_factor = -1.0;
+  SphereMesh refined = small;
+  EXPECT_THROW(refine_level_spheres(cap, vertex_sphere, refined, options), InputError);
+}
+
 // One sphere too large for a unit icosphere (radius 1.3, off centre), with the default options:
 // both terms want the unit sphere; the union → input term, measured by M21, is what the
 // sphere's excess costs, and it must fall tenfold. The answer is the unit sphere up to the

@@ -21,6 +21,13 @@ struct LevelRefinementOptions {
   double surface_weight = 1.0;
   // Scale σ of that term's robust loss, as a fraction of the input's bounding-box diagonal.
   double surface_scale = 0.01;
+  // A sphere's radius may grow to this many times its region's directional width (or stays
+  // up to the decimation's radius, if larger). The decimation bounds radii by 0.75 W̃ because a
+  // quadric cannot tell a big sphere touching a small patch from a fitting one (paper §3.1);
+  // this fit measures the distances both ways, so it needs a bound only against runaway. At 3
+  // it binds on one model of the ten (eight); at 0.75 the spheres of thick parts stay small and
+  // their slabs a hollow shell (docs/algorithm.md, "The level's last fit").
+  double radius_bound_factor = 3.0;
 };
 
 /// Objective, in the input's units:
@@ -31,10 +38,11 @@ struct LevelRefinementOptions {
 /// cone and every triangle's two tangent faces (about 20000 in all), kept where no other
 /// primitive covers them, unless a sample lies on one side of the input and faces the other
 /// way ((u·n)(u·N) < 0, u from its nearest input point, N that triangle's normal: the inner
-/// wall of a hollow shell or of a crevice, which that input point is not the surface of). Each step linearises every d_i on its nearest primitive (at the nearest
-/// interpolated sphere, λ fixed) and every e_j at its point Σ λ_k (c_k + r_k n) (n fixed:
-/// the boundary's normal velocity is exact), solves the damped normal equations over the 4 #S
-/// unknowns, clamps every radius to [0, max(its radius, 3/4 of its region's directional
+/// wall of a hollow shell or of a crevice, which that input point is not the surface of).
+/// Each step linearises every d_i on its nearest primitive (at the nearest interpolated
+/// sphere, λ fixed) and every e_j at its point Σ λ_k (c_k + r_k n) (n fixed: the boundary's
+/// normal velocity is exact), solves the damped normal equations over the 4 #S unknowns,
+/// clamps every radius to [0, max(its radius, radius_bound_factor × its region's directional
 /// width)] and keeps the step only if the objective drops (else the damping rises; at most 8
 /// tries). The objective therefore never increases.
 /// `vertex_sphere`: per vertex of `mesh`, its region's sphere (SphereMeshLevel::vertex_sphere).
