@@ -50,7 +50,7 @@ TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
 // The cap z > 0.9 of a unit icosphere: its vertices lie on the unit sphere, and its
 // directional width is about 0.1 (its depth along z).
 TriangleMesh unit_sphere_cap() {
-  const TriangleMesh sphere = test_shapes::icosphere(4, 1.0);
+  const TriangleMesh sphere = fixtures::icosphere(4, 1.0);
   std::vector<int> index(sphere.vertices.rows(), -1);
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> triangles;
@@ -69,12 +69,7 @@ TriangleMesh unit_sphere_cap() {
     }
     triangles.push_back(triangle);
   }
-  TriangleMesh cap;
-  cap.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
-  for (size_t i = 0; i < vertices.size(); ++i) cap.vertices.row(i) = vertices[i].transpose();
-  cap.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (size_t t = 0; t < triangles.size(); ++t) cap.triangles.row(t) = triangles[t].transpose();
-  return cap;
+  return fixtures::from_lists(vertices, triangles);
 }
 
 // A small sphere under the cap: the answer is the unit sphere (input → union term alone), a
