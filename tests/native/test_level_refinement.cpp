@@ -50,7 +50,7 @@ TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
 // The cap z > 0.9 of a unit icosphere: its vertices lie on the unit sphere, and its
 // directional width is about 0.1 (its depth along z).
 TriangleMesh unit_sphere_cap() {
-  const TriangleMesh sphere = fixtures::icosphere(4, 1.0);
+  const TriangleMesh sphere = test_shapes::icosphere(4, 1.0);
   std::vector<int> index(sphere.vertices.rows(), -1);
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> triangles;
