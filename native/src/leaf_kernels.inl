@@ -199,23 +199,32 @@ void cell_intervals_from_centroids(const LeafMeshView& mesh, const float* projec
   });
 }
 
-double merge_intervals(float* low, float* high, const float* other_low, const float* other_high) {
-  Eigen::Map<Head> low_head(low), high_head(high);
-  low_head = low_head.min(Eigen::Map<const Head>(other_low));
-  high_head = high_head.max(Eigen::Map<const Head>(other_high));
-  low[kLast] = other_low[kLast] < low[kLast] ? other_low[kLast] : low[kLast];
-  high[kLast] = other_high[kLast] > high[kLast] ? other_high[kLast] : high[kLast];
-  const float smallest = std::min((high_head - low_head).minCoeff(), high[kLast] - low[kLast]);
+// The merge of (low, high) with (other_low, other_high) and its width; with kStore, the merge is
+// written to (merged_low, merged_high), which may be (low, high).
+template <bool kStore>
+double merge_and_width(const float* low, const float* high, const float* other_low,
+                       const float* other_high, float* merged_low, float* merged_high) {
+  const Head head_low = Eigen::Map<const Head>(low).min(Eigen::Map<const Head>(other_low));
+  const Head head_high = Eigen::Map<const Head>(high).max(Eigen::Map<const Head>(other_high));
+  const float last_low = other_low[kLast] < low[kLast] ? other_low[kLast] : low[kLast];
+  const float last_high = other_high[kLast] > high[kLast] ? other_high[kLast] : high[kLast];
+  if constexpr (kStore) {
+    Eigen::Map<Head> out_low(merged_low), out_high(merged_high);
+    out_low = head_low;
+    out_high = head_high;
+    merged_low[kLast] = last_low;
+    merged_high[kLast] = last_high;
+  }
+  const float smallest = std::min((head_high - head_low).minCoeff(), last_high - last_low);
   return smallest > 0.0f ? smallest : 0.0;
 }
 
+double merge_intervals(float* low, float* high, const float* other_low, const float* other_high) {
+  return merge_and_width<true>(low, high, other_low, other_high, low, high);
+}
+
 double merged_width(const float* low, const float* high, const float* other_low, const float* other_high) {
-  const Head merged_low = Eigen::Map<const Head>(low).min(Eigen::Map<const Head>(other_low));
-  const Head merged_high = Eigen::Map<const Head>(high).max(Eigen::Map<const Head>(other_high));
-  const float last_low = other_low[kLast] < low[kLast] ? other_low[kLast] : low[kLast];
-  const float last_high = other_high[kLast] > high[kLast] ? other_high[kLast] : high[kLast];
-  const float smallest = std::min((merged_high - merged_low).minCoeff(), last_high - last_low);
-  return smallest > 0.0f ? smallest : 0.0;
+  return merge_and_width<false>(low, high, other_low, other_high, nullptr, nullptr);
 }
 
 // Q_i = sum over its triangles t (in increasing index) of w_{i,t} Q_t, Q_t the plane's SQEM
