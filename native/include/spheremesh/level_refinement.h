@@ -21,12 +21,12 @@ struct LevelRefinementOptions {
   double surface_weight = 1.0;
   // Scale σ of that term's robust loss, as a fraction of the input's bounding-box diagonal.
   double surface_scale = 0.01;
-  // A sphere's radius may grow to this many times its region's directional width (or stays
-  // up to the decimation's radius, if larger). The decimation bounds radii by 0.75 W̃ because a
-  // quadric cannot tell a big sphere touching a small patch from a fitting one (paper §3.1);
+  // A sphere's radius may grow to this many times its region's directional width (or up to
+  // its decimation radius, if that is larger). The decimation bounds radii by 0.75 W̃ because
+  // a quadric cannot tell a big sphere touching a small patch from a fitting one (paper §3.1);
   // this fit measures the distances both ways, so it needs a bound only against runaway. At 3
   // it binds on one model of the ten (eight); at 0.75 the spheres of thick parts stay small and
-  // their slabs a hollow shell (docs/algorithm.md, "The level's last fit").
+  // their slabs a hollow shell (docs/algorithm.md, "The radius bound of the last fit").
   double radius_bound_factor = 3.0;
 };
 
