@@ -81,7 +81,7 @@ class Decimator {
     radius_.assign(max_nodes, 0.0);
     for (int i = 0; i < n; ++i) centre_[i] = mesh.vertices.row(i).transpose();
     slot_centre_.assign(centre_.begin(), centre_.begin() + n);
-    merged_into_.assign(max_nodes, -1);
+    merged_.assign(max_nodes, 0);
     stamp_.assign(max_nodes, 0);
     memory_.resize(n);
     neighbours_.resize(n);
@@ -107,12 +107,12 @@ class Decimator {
   void seed_queue(bool check_flips) {
     if (check_flips) {
       for (int u = 0; u < node_count_; ++u)
-        if (merged_into_[u] < 0) scan_pairs(u, true);
+        if (!merged_[u]) scan_pairs(u, true);
       return;
     }
     std::vector<std::pair<int, int>> pairs;
     for (int u = 0; u < node_count_; ++u) {
-      if (merged_into_[u] >= 0) continue;
+      if (merged_[u]) continue;
       forget_pairs(u);
       for (const int v : neighbours_of(u))
         if (v > u) pairs.emplace_back(u, v);
@@ -126,7 +126,7 @@ class Decimator {
       remember_pair(pairs[p].second, cost[p], pairs[p].first);
     }
     for (int u = 0; u < node_count_; ++u)
-      if (merged_into_[u] < 0) push_remembered_best(u);
+      if (!merged_[u]) push_remembered_best(u);
   }
 
   // Collapses until `target` spheres remain or no pair is left, recording each collapse.
@@ -148,8 +148,8 @@ class Decimator {
       }
       const Candidate top = queue_.top();
       queue_.pop();
-      if (merged_into_[top.node] >= 0 || top.stamp != stamp_[top.node]) continue;  // superseded
-      if (merged_into_[top.partner] >= 0) {
+      if (merged_[top.node] || top.stamp != stamp_[top.node]) continue;  // superseded
+      if (merged_[top.partner]) {
         rescore(top.node);  // partner merged away: re-score lazily
         continue;
       }
@@ -240,7 +240,7 @@ class Decimator {
     PairMemory& memory = memory_of(u);
     int kept = 0;
     for (int i = 0; i < memory.count; ++i) {
-      if (merged_into_[memory.partner[i]] >= 0) continue;
+      if (merged_[memory.partner[i]]) continue;
       memory.cost[kept] = memory.cost[i];
       memory.partner[kept++] = memory.partner[i];
     }
@@ -320,7 +320,7 @@ class Decimator {
     width_[slot].merge(width_[slot_[v]]);
     centre_[w] = slot_centre_[slot] = fit.sphere.head<3>();
     radius_[w] = fit.sphere[3];
-    merged_into_[u] = merged_into_[v] = w;
+    merged_[u] = merged_[v] = 1;
     --alive_count_;
     record.children.push_back({u, v});
     record.collapse_cost.push_back(fit.cost);
@@ -370,7 +370,7 @@ class Decimator {
   std::vector<Eigen::Vector3d> centre_;       // per node (the output)
   std::vector<Eigen::Vector3d> slot_centre_;  // by slot: the alive nodes', beside their quadrics
   std::vector<double> radius_;
-  std::vector<int> merged_into_;  // per node: the node it was merged into, -1 while alive
+  std::vector<char> merged_;  // per node: 1 once merged into another (record.children says which)
   std::vector<unsigned> stamp_;   // per node: the stamp of its current queue entry
   std::vector<PairMemory> memory_;  // by slot (a merged node's is never read again)
   std::vector<std::vector<int>> neighbours_;  // by slot, sorted
