@@ -11,12 +11,15 @@ target_compile_options(spheremesh_core PRIVATE -Wall -Wextra -fopenmp-simd)
 find_package(OpenMP REQUIRED)
 target_link_libraries(spheremesh_core PRIVATE OpenMP::OpenMP_CXX)
 target_compile_definitions(spheremesh_core PRIVATE EIGEN_DONT_PARALLELIZE)
-# The supernodal solve and the leaf kernels are compiled a second time for AVX2, picked at run
-# time (src/supernodal_solve_kernel.h, src/leaf_kernels.h); the rest keeps the baseline target.
+# The supernodal solve and the leaf kernels are compiled a second time for AVX2 (the leaf kernels
+# a third time for AVX-512), picked at run time (src/supernodal_solve_kernel.h,
+# src/leaf_kernels.h); the rest keeps the baseline target.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/supernodal_solve_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   # The leaf kernels too, without FMA: the same bits as the baseline build (src/leaf_kernels.h).
   set_source_files_properties(src/leaf_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  set_source_files_properties(src/leaf_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma;-ffp-contract=off")
 endif()
 set_source_files_properties(src/leaf_kernels_baseline.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # CHOLMOD (SuiteSparse) for the skinning solver's sparse Cholesky; Debian ships no CMake config.

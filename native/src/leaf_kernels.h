@@ -5,6 +5,8 @@
 // without FMA contraction, so the two give the same bits and the decimation and a refit agree
 // whichever one runs. Private to the library.
 
+#include <vector>
+
 #include "sphere_fit_conditioning.h"
 
 namespace spheremesh {
@@ -88,6 +90,11 @@ namespace avx2_kernel {
 extern const LeafKernels leaf_kernels;
 extern const bool leaf_kernels_built;
 }
+namespace avx512_kernel {
+/// Usable only when leaf_kernels_built and the processor has AVX-512 F, VL, DQ and BW.
+extern const LeafKernels leaf_kernels;
+extern const bool leaf_kernels_built;
+}
 
 /// The importance part of a corner's weight, 11/18 K_own + 7/36 (K_next + K_previous): the
 /// exact integral over the corner's cell of an importance linear over the triangle (SPEC §3),
@@ -99,7 +106,9 @@ inline double corner_importance_of(double own, double next, double previous) {
 /// The 33 width directions (directional_width.h), 3 doubles each.
 const double* width_direction_table();
 
-/// AVX2 when both the build and the processor have it, else the baseline.
+/// The widest of the builds below that this processor runs: AVX-512, AVX2 or the baseline.
 const LeafKernels& leaf_kernels();
+/// Every build this processor runs, the baseline first (they all give the same bits).
+std::vector<const LeafKernels*> runnable_leaf_kernels();
 
 }  // namespace spheremesh

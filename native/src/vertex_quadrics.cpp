@@ -66,13 +66,20 @@ Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency&
 
 const double* width_direction_table() { return width_directions()[0].data(); }
 
-const LeafKernels& leaf_kernels() {
-  static const LeafKernels& kernels = [&]() -> const LeafKernels& {
+std::vector<const LeafKernels*> runnable_leaf_kernels() {
+  std::vector<const LeafKernels*> builds = {&baseline_kernel::leaf_kernels};
 #if defined(__x86_64__) || defined(__i386__)
-    if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) return avx2_kernel::leaf_kernels;
+  if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) builds.push_back(&avx2_kernel::leaf_kernels);
+  if (avx512_kernel::leaf_kernels_built && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw")) {
+    builds.push_back(&avx512_kernel::leaf_kernels);
+  }
 #endif
-    return baseline_kernel::leaf_kernels;
-  }();
+  return builds;
+}
+
+const LeafKernels& leaf_kernels() {
+  static const LeafKernels& kernels = *runnable_leaf_kernels().back();
   return kernels;
 }
 

@@ -134,8 +134,7 @@ TEST(LeafKernels, CellIntervalsFromCentroidsGiveTheSameBits) {
   const LeafMeshView mesh = {f.mesh.vertices.data(), f.mesh.triangles.data(),
                              f.adjacency.neighbour_offsets.data(), f.adjacency.neighbours.data(),
                              f.adjacency.triangle_offsets.data(), f.adjacency.vertex_corners.data()};
-  std::vector<const LeafKernels*> builds = {&baseline_kernel::leaf_kernels};
-  if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) builds.push_back(&avx2_kernel::leaf_kernels);
+  const std::vector<const LeafKernels*> builds = runnable_leaf_kernels();
   std::vector<float> projections(33 * n);
   baseline_kernel::leaf_kernels.projections(f.mesh.vertices.data(), 0, n, projections.data());
   std::vector<float> reference_centroids;
@@ -154,43 +153,55 @@ TEST(LeafKernels, CellIntervalsFromCentroidsGiveTheSameBits) {
   }
 }
 
-TEST(LeafKernels, Avx2BuildGivesTheBaselineBits) {
-  if (!avx2_kernel::leaf_kernels_built || !__builtin_cpu_supports("avx2"))
-    GTEST_SKIP() << "no AVX2 build or processor";
+// The AVX2 and AVX-512 builds (those this processor runs) give the baseline's bits.
+TEST(LeafKernels, WiderBuildsGiveTheBaselineBits) {
+  const std::vector<const LeafKernels*> builds = runnable_leaf_kernels();
+  if (builds.size() < 2) GTEST_SKIP() << "no AVX2 or AVX-512 build or processor";
   const Fixture f;
-  const int n = static_cast<int>(f.mesh.vertices.rows());
-  std::vector<TrianglePlane> planes;
-  triangle_planes(f.mesh, f.importance, planes);
+  const int n = static_cast<int>(f.mesh.vertices.rows()), m = static_cast<int>(f.mesh.triangles.rows());
+  std::vector<double> corner_importance(3 * m);
+  for (int t = 0; t < m; ++t)
+    for (int k = 0; k < 3; ++k)
+      corner_importance[3 * t + k] = f.importance[f.mesh.triangles(t, k)];
   const LeafMeshView mesh = {f.mesh.vertices.data(), f.mesh.triangles.data(),
                              f.adjacency.neighbour_offsets.data(), f.adjacency.neighbours.data(),
                              f.adjacency.triangle_offsets.data(), f.adjacency.vertex_corners.data()};
-  const LeafKernels& base = baseline_kernel::leaf_kernels;
-  const LeafKernels& avx2 = avx2_kernel::leaf_kernels;
-  std::vector<float> p_base(33 * n), p_avx2(33 * n);
+  const LeafKernels& base = *builds[0];
+  std::vector<float> p_base(33 * n);
   base.projections(f.mesh.vertices.data(), 0, n, p_base.data());
-  avx2.projections(f.mesh.vertices.data(), 0, n, p_avx2.data());
-  ASSERT_EQ(std::memcmp(p_base.data(), p_avx2.data(), p_base.size() * sizeof(float)), 0);
-  for (int i = 0; i < n; ++i) {
-    float low[2][33], high[2][33];
-    base.cell_intervals(mesh, p_base.data(), i, low[0], high[0]);
-    avx2.cell_intervals(mesh, p_base.data(), i, low[1], high[1]);
-    ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
-    ASSERT_EQ(std::memcmp(high[0], high[1], sizeof high[0]), 0) << i;
-    double q[2][15];
-    base.cell_quadric(mesh, &planes[0].normal[0], 1e-2, i, q[0]);
-    avx2.cell_quadric(mesh, &planes[0].normal[0], 1e-2, i, q[1]);
-    ASSERT_EQ(std::memcmp(q[0], q[1], sizeof q[0]), 0) << i;
-    if (i == 0) continue;
-    for (int k = 0; k < 2; ++k) {
-      const LeafKernels& kernels = k == 0 ? base : avx2;
-      kernels.cell_intervals(mesh, p_base.data(), i - 1, low[k] + 0, high[k] + 0);
+  std::vector<double> planes_base(kPlaneDoubles * m);
+  base.planes(f.mesh.vertices.data(), f.mesh.triangles.data(), corner_importance.data(), 0, m, planes_base.data());
+  for (size_t b = 1; b < builds.size(); ++b) {
+    SCOPED_TRACE("build " + std::to_string(b));
+    const LeafKernels& wide = *builds[b];
+    std::vector<float> p_wide(33 * n);
+    wide.projections(f.mesh.vertices.data(), 0, n, p_wide.data());
+    ASSERT_EQ(std::memcmp(p_base.data(), p_wide.data(), p_base.size() * sizeof(float)), 0);
+    std::vector<double> planes_wide(kPlaneDoubles * m);
+    wide.planes(f.mesh.vertices.data(), f.mesh.triangles.data(), corner_importance.data(), 0, m, planes_wide.data());
+    ASSERT_EQ(std::memcmp(planes_base.data(), planes_wide.data(), planes_base.size() * sizeof(double)), 0);
+    for (int i = 0; i < n; ++i) {
+      float low[2][33], high[2][33];
+      base.cell_intervals(mesh, p_base.data(), i, low[0], high[0]);
+      wide.cell_intervals(mesh, p_base.data(), i, low[1], high[1]);
+      ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
+      ASSERT_EQ(std::memcmp(high[0], high[1], sizeof high[0]), 0) << i;
+      double q[2][15];
+      base.cell_quadric(mesh, planes_base.data(), 1e-2, i, q[0]);
+      wide.cell_quadric(mesh, planes_base.data(), 1e-2, i, q[1]);
+      ASSERT_EQ(std::memcmp(q[0], q[1], sizeof q[0]), 0) << i;
+      if (i == 0) continue;
+      for (int k = 0; k < 2; ++k) (k == 0 ? base : wide).cell_intervals(mesh, p_base.data(), i - 1, low[k], high[k]);
+      float other_low[33], other_high[33];
+      base.cell_intervals(mesh, p_base.data(), i, other_low, other_high);
+      const double merged_base = base.merged_width(low[0], high[0], other_low, other_high);
+      const double merged_wide = wide.merged_width(low[1], high[1], other_low, other_high);
+      ASSERT_EQ(merged_base, merged_wide) << i;
+      const double width_base = base.merge_intervals(low[0], high[0], other_low, other_high);
+      const double width_wide = wide.merge_intervals(low[1], high[1], other_low, other_high);
+      ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
+      ASSERT_EQ(width_base, width_wide) << i;
     }
-    float other_low[33], other_high[33];
-    base.cell_intervals(mesh, p_base.data(), i, other_low, other_high);
-    const double width_base = base.merge_intervals(low[0], high[0], other_low, other_high);
-    const double width_avx2 = avx2.merge_intervals(low[1], high[1], other_low, other_high);
-    ASSERT_EQ(std::memcmp(low[0], low[1], sizeof low[0]), 0) << i;
-    ASSERT_EQ(width_base, width_avx2) << i;
   }
 }
 
@@ -223,8 +234,7 @@ TEST(LeafKernels, FitSpheresGivesFitSphereBits) {
     }
     return p;
   };
-  std::vector<const LeafKernels*> builds = {&baseline_kernel::leaf_kernels};
-  if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) builds.push_back(&avx2_kernel::leaf_kernels);
+  const std::vector<const LeafKernels*> builds = runnable_leaf_kernels();
   for (const LeafKernels* kernels : builds) {
     int settled_by_kind[4] = {0, 0, 0, 0}, lanes_by_kind[4] = {0, 0, 0, 0};
     for (int batch = 0; batch < 400; ++batch) {
