@@ -288,8 +288,20 @@ class Decimator {
     push_remembered_best(u);
   }
 
+  // What the flip test of u and v reads: triangles, their corners, the corners' centres,
+  // chains of loads from scattered memory. Asking for each level of all the triangles before
+  // reading it lets their misses overlap.
+  void prefetch_flip_test(int u, int v) const {
+    for (const int node : {u, v})
+      for (const int t : incident_triangles_[slot_[node]]) __builtin_prefetch(&corner_nodes_[t]);
+    for (const int node : {u, v})
+      for (const int t : incident_triangles_[slot_[node]])
+        for (const int corner : corner_nodes_[t]) __builtin_prefetch(&slot_centre_[slot_[corner]]);
+  }
+
   // Would moving u and v to `centre` turn a surviving triangle of the complex over?
   bool flips_a_triangle(int u, int v, const Eigen::Vector3d& centre) {
+    prefetch_flip_test(u, v);
     for (const int node : {u, v}) {
       for (const int t : incident_triangles_[slot_[node]]) {
         const std::array<int, 3>& corner = corner_nodes_[t];
@@ -337,6 +349,9 @@ class Decimator {
                         merge_buffer_.end());
     nw.swap(merge_buffer_);
     std::vector<int>().swap(nv);
+    // Each list's header, then its entries, for all of them before any is read.
+    for (const int x : nw) __builtin_prefetch(&neighbours_of(x));
+    for (const int x : nw) __builtin_prefetch(neighbours_of(x).data());
     for (const int x : nw) {
       std::vector<int>& nx = neighbours_of(x);
       nx.erase(std::remove_if(nx.begin(), nx.end(), [&](int y) { return y == u || y == v; }), nx.end());
