@@ -376,15 +376,17 @@ Eigen::SparseMatrix<double> lower_normal_matrix(const BlockPattern& pattern, con
   return matrix;
 }
 
-// Per input vertex its barycentric area; per sphere its region's area and its radius bound
-// (`bound_factor` times the region's directional width over its vertices, never below the
-// radius the decimation gave).
+// Per input vertex its barycentric area; per sphere its region's area, its radius bound
+// (radius_bound_factor times the region's directional width over its vertices, never below the
+// radius the decimation gave) and its move bound (move_bound_factor times the larger of that
+// width and that radius).
 struct RegionMeasures {
   Eigen::VectorXd vertex_area, region_area, radius_bound;
+  Eigen::VectorXd move_bound;  // how far the centre may go from the decimation's
 };
 
 RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
-                               const SphereMesh& sphere_mesh, double bound_factor) {
+                               const SphereMesh& sphere_mesh, const LevelRefinementOptions& options) {
   const Eigen::Index n = mesh.vertices.rows();
   const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
   RegionMeasures measures;
@@ -405,9 +407,12 @@ RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>&
     measures.region_area[vertex_sphere[i]] += area[i];
   }
   measures.radius_bound.resize(sphere_count);
+  measures.move_bound.resize(sphere_count);
   for (int s = 0; s < sphere_count; ++s) {
     const double width = measures.region_area[s] > 0.0 ? widths[s].width() : 0.0;
-    measures.radius_bound[s] = std::max(sphere_mesh.spheres(s, 3), bound_factor * width);
+    const double radius = sphere_mesh.spheres(s, 3);
+    measures.radius_bound[s] = std::max(radius, options.radius_bound_factor * width);
+    measures.move_bound[s] = options.move_bound_factor * std::max(radius, width);
   }
   return measures;
 }
@@ -452,18 +457,19 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
   const auto non_negative = [](double x) { return x >= 0.0 && std::isfinite(x); };
   if (options.iterations < 0 || !non_negative(options.proximity) || !non_negative(options.surface_weight) ||
       !(options.surface_scale > 0.0 && std::isfinite(options.surface_scale)) ||
-      !non_negative(options.radius_bound_factor))
+      !non_negative(options.radius_bound_factor) || !non_negative(options.move_bound_factor))
     throw InputError(
-        "refine_level_spheres: iterations, proximity, surface_weight and radius_bound_factor must be "
-        "finite and >= 0, surface_scale finite and > 0");
+        "refine_level_spheres: iterations, proximity, surface_weight, radius_bound_factor and "
+        "move_bound_factor must be finite and >= 0, surface_scale finite and > 0");
 
   // Areas and radius bounds of the regions; the complex's edges (the pattern's off-diagonal
   // blocks); the input's distance tree and normals for the union → input term.
   const RegionMeasures regions =
-      region_measures(mesh, vertex_sphere, sphere_mesh, options.radius_bound_factor);
+      region_measures(mesh, vertex_sphere, sphere_mesh, options);
   const Eigen::VectorXd& area = regions.vertex_area;
   const Eigen::VectorXd& region_area = regions.region_area;
   const Eigen::VectorXd& radius_bound = regions.radius_bound;
+  const Eigen::VectorXd& move_bound = regions.move_bound;
 
   // The complex never changes, so neither does the normal matrix's pattern: one symbolic
   // analysis (fill-reducing ordering) for every factorisation.
@@ -535,6 +541,12 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
         for (int s = 0; s < sphere_count; ++s) {
           for (int c = 0; c < 4; ++c) trial.spheres(s, c) += step[4 * s + c];
           trial.spheres(s, 3) = std::clamp(trial.spheres(s, 3), 0.0, radius_bound[s]);
+          // A step past the move bound ends on it, in the step's direction from the start. The
+          // bound grows with the radius: a sphere growing into a thick part may follow its skin.
+          const Eigen::RowVector3d move = trial.spheres.row(s).head<3>() - original.row(s).head<3>();
+          const double distance = move.norm();
+          const double bound = move_bound[s] + std::max(0.0, trial.spheres(s, 3) - original(s, 3));
+          if (distance > bound) trial.spheres.row(s).head<3>() = original.row(s).head<3>() + move * (bound / distance);
         }
       }
       if (step.size() != unknowns || !trial.spheres.allFinite()) {

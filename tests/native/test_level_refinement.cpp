@@ -102,6 +102,35 @@ TEST(LevelRefinement, RadiusBoundFactorBoundsTheRadiusByTheRegionsWidth) {
   EXPECT_THROW(refine_level_spheres(cap, vertex_sphere, refined, options), InputError);
 }
 
+// A unit sphere off the centre of a unit icosphere wants to go to the centre; the move bound
+// (factor × max(region width ≈ 2, radius 1), plus what the radius grew) stops it on the way,
+// along its move.
+TEST(LevelRefinement, MoveBoundFactorBoundsHowFarACentreGoes) {
+  const TriangleMesh input = test_shapes::icosphere(3, 1.0);
+  const Eigen::Vector3d start_centre(0.3, 0.0, 0.0);
+  const SphereMesh start = lone_spheres({{start_centre.x(), 0.0, 0.0, 1.0}});
+  const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
+  const double width = 2.0 * input.vertices.col(0).maxCoeff();  // the icosphere's, about 2
+  LevelRefinementOptions options;
+  options.iterations = 20;
+  for (const double factor : {0.05, 1e6}) {
+    options.move_bound_factor = factor;
+    SphereMesh refined = start;
+    refine_level_spheres(input, vertex_sphere, refined, options);
+    const Eigen::Vector3d centre = refined.spheres.row(0).head<3>().transpose();
+    if (factor < 1.0) {
+      const double bound = factor * width + std::max(0.0, refined.spheres(0, 3) - 1.0);
+      EXPECT_LE((centre - start_centre).norm(), bound * (1.0 + 1e-9));
+      EXPECT_NEAR(centre.x(), start_centre.x() - bound, 0.02 * bound);  // on it, toward the centre
+    } else {
+      EXPECT_LT(centre.norm(), 5e-3);
+    }
+  }
+  options.move_bound_factor = -1.0;
+  SphereMesh refined = start;
+  EXPECT_THROW(refine_level_spheres(input, vertex_sphere, refined, options), InputError);
+}
+
 // One sphere too large for a unit icosphere (radius 1.3, off centre), with the default options:
 // both terms want the unit sphere; the union → input term, measured by M21, is what the
 // sphere's excess costs, and it must fall tenfold. The answer is the unit sphere up to the

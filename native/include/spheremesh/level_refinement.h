@@ -28,6 +28,14 @@ struct LevelRefinementOptions {
   // it binds on one model of the ten (eight); at 0.75 the spheres of thick parts stay small and
   // their slabs a hollow shell (docs/algorithm.md, "The radius bound of the last fit").
   double radius_bound_factor = 3.0;
+  // A sphere's centre stays within this many times the larger of its region's directional
+  // width and its decimation radius of where the decimation put it, plus what its radius grew
+  // (a sphere growing into a thick part may follow the skin inward). Without it, a sphere can
+  // slide far along a thin part (a finger of the closed fist) and overhang there; at 1.25 the
+  // table's two worst maxima fall (hand 3.29 → 2.06, elephant-with-holes 3.31 → 2.49) and no
+  // other model's rises by more than 0.005 (docs/algorithm.md, "The move bound of the last
+  // fit"). Large values (1e6) for none.
+  double move_bound_factor = 1.25;
 };
 
 /// Objective, in the input's units:
@@ -43,7 +51,9 @@ struct LevelRefinementOptions {
 /// sphere, λ fixed) and every e_j at its point Σ λ_k (c_k + r_k n) (n fixed: the boundary's
 /// normal velocity is exact), solves the damped normal equations over the 4 #S unknowns,
 /// clamps every radius to [0, max(its radius, radius_bound_factor × its region's directional
-/// width)] and keeps the step only if the objective drops (else the damping rises; at most 8
+/// width)] and every centre's move from the start to move_bound_factor × max(that width, its
+/// radius) plus the radius's growth (along the move), and keeps the step only if the objective
+/// drops (else the damping rises; at most 8
 /// tries). The objective therefore never increases.
 /// `vertex_sphere`: per vertex of `mesh`, its region's sphere (SphereMeshLevel::vertex_sphere).
 /// The normal matrix is sparse (4×4 blocks for spheres sharing a primitive; one symbolic
