@@ -22,8 +22,8 @@ const char kUsage[] =
     "                diagonal, default 0 (off); e.g. 0.02 lets thin shells become sheets\n"
     "  --point-pull W  weight of the centre's pull toward its region (regularises tube fits),\n"
     "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
-    "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres,\n"
-    "                radii within their bound) to reduce the squared distances between the\n"
+    "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres\n"
+    "                and radii, each within its bound) to reduce the squared distances between the\n"
     "                input and the union, both ways (docs/algorithm.md); default 8,\n"
     "                0 = the decimation's spheres; the complex and the hierarchy are unchanged\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
