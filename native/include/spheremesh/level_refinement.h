@@ -53,8 +53,7 @@ struct LevelRefinementOptions {
 /// clamps every radius to [0, max(its radius, radius_bound_factor × its region's directional
 /// width)] and every centre's move from the start to move_bound_factor × max(that width, its
 /// radius) plus the radius's growth (along the move), and keeps the step only if the objective
-/// drops (else the damping rises; at most 8
-/// tries). The objective therefore never increases.
+/// drops (else the damping rises; at most 8 tries). The objective therefore never increases.
 /// `vertex_sphere`: per vertex of `mesh`, its region's sphere (SphereMeshLevel::vertex_sphere).
 /// The normal matrix is sparse (4×4 blocks for spheres sharing a primitive; one symbolic
 /// analysis, a sparse LDLᵀ per try); distances are computed on all cores, sums in a fixed order,
