@@ -65,10 +65,12 @@ class Hierarchy:
     def prepared_vertex(self) -> np.ndarray: """(n,) int32 per caller vertex: prepared vertex or -1."""
     @property
     def collapse_cost(self) -> np.ndarray: ...
-    def level(self, spheres: int, refine: int = 0) -> Level:
-        """Raises ValueError unless min_spheres <= spheres <= max_spheres. refine > 0: that many
-        steps of the level's last fit against the prepared mesh (`spheremesh approximate
-        --refine`, whose default is 8); 0: the decimation's spheres."""
+    def level(self, spheres: int, refine: int = 0, peak_weight: float = 1000.0) -> Level:
+        """Raises ValueError unless min_spheres <= spheres <= max_spheres (or peak_weight is
+        negative or not finite). refine > 0: that many steps of the level's last fit against the
+        prepared mesh (`spheremesh approximate --refine`, whose default is 8), then two rounds of
+        as many on the peak term of weight `peak_weight` (`--peak-weight`; 0: none, several
+        times cheaper); refine 0: the decimation's spheres."""
     def to_bytes(self) -> bytes: ...
     @staticmethod
     def from_bytes(data: bytes) -> "Hierarchy": ...

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <cmath>
 #include <sstream>
 
 #include "bindings.h"
@@ -84,14 +85,16 @@ PythonHierarchy build(const DoubleArray& vertices, const IntArray& triangles, do
   return result;
 }
 
-PythonLevel level_of(const PythonHierarchy& h, int sphere_count, int refine) {
+PythonLevel level_of(const PythonHierarchy& h, int sphere_count, int refine, double peak_weight) {
   if (refine < 0) throw py::value_error("refine must be at least 0");
+  if (!(peak_weight >= 0.0 && std::isfinite(peak_weight))) throw py::value_error("peak_weight must be finite and at least 0");
   PythonLevel result;
   {
     py::gil_scoped_release release;
     result.level = extract_level(h.hierarchy, sphere_count);
     LevelRefinementOptions refinement;
     refinement.iterations = refine;
+    refinement.peak_weight = peak_weight;
     if (refine > 0)
       refine_level_spheres(h.hierarchy.mesh, result.level.vertex_sphere, result.level.sphere_mesh, refinement);
   }
@@ -161,7 +164,8 @@ void bind_approximation(py::module_& m) {
       .def_property_readonly("collapse_cost", [](const PythonHierarchy& h) {
         return Eigen::Map<const Eigen::VectorXd>(h.hierarchy.collapse_cost.data(), h.hierarchy.collapse_cost.size()).eval();
       })
-      .def("level", &level_of, py::arg("spheres"), py::arg("refine") = 0)
+      .def("level", &level_of, py::arg("spheres"), py::arg("refine") = 0,
+           py::arg("peak_weight") = LevelRefinementOptions().peak_weight)
       .def("to_bytes", [](const PythonHierarchy& h) {
         return py::bytes(serialize_hierarchy(h.hierarchy, h.prepared_vertex));
       })

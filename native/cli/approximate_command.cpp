@@ -1,5 +1,6 @@
-// spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [--refine N] [-o OUT.json] [--stats]
+// spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [--refine N] [--peak-weight W] [-o OUT.json] [--stats]
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -14,7 +15,8 @@
 namespace {
 
 const char kUsage[] =
-    "spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [-o OUT.json] [--stats]\n"
+    "spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [--point-pull W] [--refine N]\n"
+    "                       [--peak-weight W] [-o OUT.json] [--stats]\n"
     "  Approximates the mesh INPUT (OFF, OBJ, PLY, STL) by a sphere-mesh of N spheres and writes\n"
     "  it as JSON (to stdout without -o, or with -o -).\n"
     "  --sigma S     importance of curvature, default 1 (0: plain area weights)\n"
@@ -24,8 +26,13 @@ const char kUsage[] =
     "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
     "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres\n"
     "                and radii, each within its bound) to reduce the squared distances between the\n"
-    "                input and the union, both ways (docs/algorithm.md); default 8,\n"
-    "                0 = the decimation's spheres; the complex and the hierarchy are unchanged\n"
+    "                input and the union, both ways, then two rounds of N on the peak term below\n"
+    "                (docs/algorithm.md); default 8, 0 = the decimation's spheres; the complex\n"
+    "                and the hierarchy are unchanged\n"
+    "  --peak-weight W  in each round, distances beyond 0.7 times the largest (input points, and\n"
+    "                the union's boundary seen from outside) pay W times more on their excess,\n"
+    "                which lowers the Hausdorff distance; the round whose spheres measured the\n"
+    "                smallest maximum is kept; default 1000, 0 = no rounds (several times faster)\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
@@ -36,7 +43,7 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 int run_approximate(int argc, char** argv) {
   return run_reporting_errors(kUsage, [&] {
-    const CommandLine args(argc, argv, {"--spheres", "--sigma", "--enrich", "--point-pull", "--refine", "-o"}, {"--stats", "--help"});
+    const CommandLine args(argc, argv, {"--spheres", "--sigma", "--enrich", "--point-pull", "--refine", "--peak-weight", "-o"}, {"--stats", "--help"});
     if (args.has("--help")) {
       std::cout << kUsage << '\n';
       return 0;
@@ -52,6 +59,9 @@ int run_approximate(int argc, char** argv) {
     spheremesh::LevelRefinementOptions refinement;
     refinement.iterations = args.integer("--refine", refinement.iterations);
     if (refinement.iterations < 0) throw UsageError("--refine must be at least 0");
+    refinement.peak_weight = args.number("--peak-weight", refinement.peak_weight);
+    if (!(refinement.peak_weight >= 0.0 && std::isfinite(refinement.peak_weight)))
+      throw UsageError("--peak-weight must be a finite number at least 0");
 
     const auto start = std::chrono::steady_clock::now();
     const spheremesh::TriangleMesh mesh = spheremesh::read_mesh(input_path);
@@ -72,7 +82,8 @@ int run_approximate(int argc, char** argv) {
 
     std::ostringstream extra;
     extra << "\"parameters\": {\"spheres\": " << spheres << ", \"sigma\": " << options.sigma
-          << ", \"enrich\": " << options.enrichment << ", \"refine\": " << refinement.iterations << "}";
+          << ", \"enrich\": " << options.enrichment << ", \"refine\": " << refinement.iterations
+          << ", \"peak_weight\": " << refinement.peak_weight << "}";
     write_text_output(args.text("-o", "-"), spheremesh::sphere_mesh_to_json(sm, extra.str()));
     if (args.has("--stats")) {
       std::cerr << input_path << ": " << mesh.vertices.rows() << " vertices, "

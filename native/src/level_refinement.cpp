@@ -9,6 +9,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include "spheremesh/boundary_mesh.h"
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_mesh_distance.h"
@@ -24,6 +25,12 @@ namespace {
 constexpr int kChunkSize = 1024;
 // About this many samples of the union's boundary per evaluation (the union → input term).
 constexpr double kSurfaceSampleBudget = 20000.0;
+// Grid cells along the union's longest side of the boundary mesh whose vertices are the peak
+// term's samples of the union: half the measure's default (spheremesh evaluate --resolution).
+constexpr int kPeakBoundaryResolution = 64;
+// Phases on the peak term, each on the boundary sampled anew (docs/algorithm.md, "The peak
+// phase": with one, elephant and bunny00 ended above their first phase's maximum).
+constexpr int kPeakRounds = 2;
 
 // One residual ρ of the objective Σ weight · ρ², linearised: it depends on `count` spheres (0:
 // on none, e.g. a vertex at a core point) through their interpolation weights λ_k, with
@@ -35,6 +42,7 @@ struct Residual {
   Eigen::Vector4d jacobian = Eigen::Vector4d::Zero();
   double value = 0.0, weight = 0.0;
   double cost = 0.0;   // its term of the objective (weight · value² unless a robust loss)
+  double area = 0.0;   // the area it stands for (an input point's): its weight in the peak term
   int primitive = -1;  // the nearest primitive (SphereMeshDistance::primitives() numbering)
 };
 
@@ -103,26 +111,28 @@ double cost_sum(const std::vector<Residual>& residuals) {
   return sum;
 }
 
-// Input → union: per vertex i, ρ_i = its signed distance d_i to the union, weight a_i,
-// linearised on its nearest primitive at the nearest interpolated sphere:
-// d = |p − Σ λ_k c_k| − Σ λ_k r_k, so ∂d/∂c_k = −λ_k u, ∂d/∂r_k = −λ_k (u = (p − core) / |p − core|).
-// Fills one residual per vertex (in parallel; each written by one thread). `previous` (the
-// same vertices' residuals before the spheres moved, or empty) gives each search its start.
-void vertex_residuals(const SphereMesh& sphere_mesh, const Vertices& points, const Eigen::VectorXd& area,
-                      const std::vector<Residual>& previous, std::vector<Residual>& residuals) {
+// Input → union: per input point i (a vertex, or a point inside a triangle), ρ_i = its signed
+// distance d_i to the union, weight a_i (the area it stands for), linearised on its nearest
+// primitive at the nearest interpolated sphere: d = |p − Σ λ_k c_k| − Σ λ_k r_k, so
+// ∂d/∂c_k = −λ_k u, ∂d/∂r_k = −λ_k (u = (p − core) / |p − core|). Fills one residual per point
+// of `which` (every point if null), in parallel, each written by one thread. `hint` (per point,
+// or empty) is where each search starts: the nearest primitive before the spheres moved.
+void input_residuals(const SphereMesh& sphere_mesh, const Vertices& points, const Eigen::VectorXd& area,
+                     const std::vector<int>& hint, std::vector<Residual>& residuals,
+                     const std::vector<int>* which = nullptr) {
   const SphereMeshDistance to_union(sphere_mesh);
-  const int n = static_cast<int>(points.rows());
-  const bool hinted = static_cast<int>(previous.size()) == n;
+  const int n = which ? static_cast<int>(which->size()) : static_cast<int>(points.rows());
   residuals.assign(n, Residual{});
 #pragma omp parallel for schedule(dynamic, 256)
-  for (int i = 0; i < n; ++i) {
+  for (int j = 0; j < n; ++j) {
+    const int i = which ? (*which)[j] : j;
     if (!(area[i] > 0.0)) continue;
-    Residual& residual = residuals[i];
+    Residual& residual = residuals[j];
     const Eigen::Vector3d p = points.row(i).transpose();
-    const SphereMeshClosest closest = to_union.closest(p, hinted ? previous[i].primitive : -1);
+    const SphereMeshClosest closest = to_union.closest(p, hint.empty() ? -1 : hint[i]);
     residual.primitive = closest.primitive_number;
     residual.value = closest.signed_distance;
-    residual.weight = area[i];
+    residual.weight = residual.area = area[i];
     residual.cost = area[i] * residual.value * residual.value;
     Eigen::Vector3d direction = p - closest.core_point;
     const double length = direction.norm();
@@ -236,6 +246,26 @@ std::vector<SurfaceSample> surface_samples(const SphereMesh& sphere_mesh,
   return samples;
 }
 
+// The surface sample's point x = Σ λ_k (c_k + r_k n).
+Eigen::Vector3d sample_point(const Spheres& spheres, const SurfaceSample& sample) {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for (int k = 0; k < sample.count; ++k)
+    x += sample.lambda[k] *
+         (spheres.row(sample.sphere[k]).head<3>().transpose() + spheres(sample.sphere[k], 3) * sample.normal);
+  return x;
+}
+
+// The input point nearest to x, the search starting from triangle `hint` (nearest at the last
+// evaluation, or -1): its distance bounds the search (if nothing is closer, it is the nearest).
+TriangleMeshClosest closest_from(const TriangleMeshDistance& to_input, const Eigen::Vector3d& x, int hint) {
+  if (hint < 0) return to_input.closest(x);
+  const TriangleMesh& input = to_input.mesh();
+  const auto corner = [&](int k) -> Eigen::Vector3d { return input.vertices.row(input.triangles(hint, k)).transpose(); };
+  const Eigen::Vector3d on_hint = closest_point_on_triangle(x, corner(0), corner(1), corner(2));
+  const TriangleMeshClosest nearest = to_input.closest(x, (on_hint - x).norm());
+  return nearest.triangle >= 0 ? nearest : TriangleMeshClosest{(on_hint - x).norm(), on_hint, hint};
+}
+
 // Union → input: per sample of the union's boundary (surface_samples, dropping those deeper
 // than `tolerance` inside another primitive), ρ = its distance e to the input, with the robust
 // cost β·area·σ²·log(1 + e²/σ²) (≈ β·area·e² for e ≪ σ, bounded growth for far points such as
@@ -249,7 +279,6 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
                        const std::vector<Residual>& previous, std::vector<Residual>& residuals) {
   residuals.clear();
   if (!(term.weight > 0.0)) return;
-  const TriangleMesh& input = to_input.mesh();
   const SphereMeshDistance to_union(sphere_mesh);
   const std::vector<SurfaceSample> samples = surface_samples(sphere_mesh, complex_edges, term.resolution);
   const int count = static_cast<int>(samples.size());
@@ -260,25 +289,9 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
   for (int i = 0; i < count; ++i) {
     const SurfaceSample& sample = samples[i];
     if (!(sample.area > 0.0)) continue;
-    Eigen::Vector3d x = Eigen::Vector3d::Zero();
-    for (int k = 0; k < sample.count; ++k)
-      x += sample.lambda[k] *
-           (spheres.row(sample.sphere[k]).head<3>().transpose() + spheres(sample.sphere[k], 3) * sample.normal);
+    const Eigen::Vector3d x = sample_point(spheres, sample);
     if (to_union.signed_distance(x, -term.tolerance) < -term.tolerance) continue;  // covered
-    // Start from the triangle nearest to this sample at the last evaluation: its distance
-    // bounds the search (if nothing is closer, it is the nearest).
-    const int hint = hinted ? previous[i].primitive : -1;
-    TriangleMeshClosest nearest{std::numeric_limits<double>::infinity(), x, -1};
-    if (hint >= 0) {
-      const auto corner = [&](int k) -> Eigen::Vector3d {
-        return input.vertices.row(input.triangles(hint, k)).transpose();
-      };
-      const Eigen::Vector3d on_hint = closest_point_on_triangle(x, corner(0), corner(1), corner(2));
-      nearest = to_input.closest(x, (on_hint - x).norm());
-      if (nearest.triangle < 0) nearest = {(on_hint - x).norm(), on_hint, hint};
-    } else {
-      nearest = to_input.closest(x);
-    }
+    const TriangleMeshClosest nearest = closest_from(to_input, x, hinted ? previous[i].primitive : -1);
     const double e = nearest.distance, ratio = e * e / (term.scale * term.scale);
     const Eigen::Vector3d u = e > 0.0 ? Eigen::Vector3d((x - nearest.closest_point) / e) : Eigen::Vector3d::Zero();
     // An inner wall (a hollow shell's, a crevice's): the sample is on one side of the input
@@ -297,6 +310,163 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
     residual.sphere = sample.sphere;
     residual.lambda = sample.lambda;
     residual.jacobian << u, u.dot(sample.normal);
+  }
+}
+
+// Samples of the union's boundary seen from outside, for the peak term (the walls of enclosed
+// voids, which the measure fills, are left out):
+// - the vertices of the outer part of its boundary mesh on a grid of `resolution` cells (on the
+//   exact surface), each as the point Σ λ_k (c_k + r_k n) of its nearest primitive (λ at the
+//   nearest interpolated sphere, n from that sphere's centre), standing for a third of its
+//   triangles' area;
+// - the samples of `layout` (surface_samples: every piece, however thin for the grid) whose
+//   point, moved `offset` along its normal, is outside the union and reaches the flood fill's
+//   exterior.
+// The spheres then move each sample with the boundary, as they move the fixed layout's.
+std::vector<SurfaceSample> seen_boundary_samples(const SphereMesh& sphere_mesh, int resolution,
+                                                 const std::vector<SurfaceSample>& layout, double offset) {
+  const SphereMeshDistance to_union(sphere_mesh);
+  const BoundaryMesh boundary = boundary_mesh(to_union, resolution, true);
+  const TriangleMesh outer = boundary_part(boundary, false);
+  const int count = static_cast<int>(outer.vertices.rows());
+  std::vector<double> area(count, 0.0);
+  for (Eigen::Index t = 0; t < outer.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = outer.vertices.row(outer.triangles(t, 0)), b = outer.vertices.row(outer.triangles(t, 1)),
+                          c = outer.vertices.row(outer.triangles(t, 2));
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) area[outer.triangles(t, k)] += third;
+  }
+  std::vector<SurfaceSample> samples(count);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d p = outer.vertices.row(i).transpose();
+    const SphereMeshClosest closest = to_union.closest(p);
+    const Eigen::Vector3d radial = p - closest.core_point;
+    if (!(radial.norm() > 0.0)) continue;  // a sample of no area
+    SurfaceSample& sample = samples[i];
+    sample.count = primitive_spheres(sphere_mesh, closest.primitive, sample.sphere);
+    core_weights(sphere_mesh, sample.count, sample.sphere, closest.core_point, sample.lambda);
+    sample.normal = radial.normalized();
+    sample.area = area[i];
+  }
+  std::vector<char> seen(layout.size(), 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < static_cast<int>(layout.size()); ++i) {
+    if (!(layout[i].area > 0.0)) continue;
+    const Eigen::Vector3d x = sample_point(sphere_mesh.spheres, layout[i]) + offset * layout[i].normal;
+    seen[i] = to_union.signed_distance(x) > 0.0 && reaches_exterior(boundary, to_union, x);
+  }
+  for (std::size_t i = 0; i < layout.size(); ++i)
+    if (seen[i]) samples.push_back(layout[i]);
+  return samples;
+}
+
+// Points inside the input's triangles for the peak term, which must see the farthest input
+// points, not only the vertices: per triangle its centroid, its edges' midpoints and the
+// midpoints between the centroid and each corner, each standing for a seventh of its area.
+struct TrianglePoints {
+  static constexpr int per_triangle = 7;
+  Vertices points;
+  Eigen::VectorXd area;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> corner_distance;  // per point, to its triangle's corners
+};
+
+TrianglePoints triangle_points(const TriangleMesh& mesh) {
+  const Eigen::Index count = mesh.triangles.rows();
+  TrianglePoints result;
+  result.points.resize(TrianglePoints::per_triangle * count, 3);
+  result.area.resize(TrianglePoints::per_triangle * count);
+  result.corner_distance.resize(TrianglePoints::per_triangle * count, 3);
+  for (Eigen::Index t = 0; t < count; ++t) {
+    const Eigen::RowVector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
+                             c = mesh.vertices.row(mesh.triangles(t, 2));
+    const std::array<Eigen::RowVector3d, TrianglePoints::per_triangle> points = {
+        (a + b + c) / 3.0,         (a + b) / 2.0,             (b + c) / 2.0,            (c + a) / 2.0,
+        (4.0 * a + b + c) / 6.0, (a + 4.0 * b + c) / 6.0, (a + b + 4.0 * c) / 6.0};
+    const double share = 0.5 * (b - a).cross(c - a).norm() / TrianglePoints::per_triangle;
+    for (int k = 0; k < TrianglePoints::per_triangle; ++k) {
+      const Eigen::Index i = TrianglePoints::per_triangle * t + k;
+      result.points.row(i) = points[k];
+      result.area[i] = share;
+      result.corner_distance.row(i) << (points[k] - a).norm(), (points[k] - b).norm(), (points[k] - c).norm();
+    }
+  }
+  return result;
+}
+
+// The largest |ρ| over input points' residuals.
+double largest_distance(const std::vector<Residual>& residuals) {
+  double largest = 0.0;
+  for (const Residual& residual : residuals)
+    if (residual.area > 0.0) largest = std::max(largest, std::abs(residual.value));
+  return largest;
+}
+
+// The peak term of input points: per residual farther than `threshold`, ρ = the excess (with
+// the distance's sign and Jacobian), weight `weight` × the area it stands for.
+void peak_residuals(const std::vector<Residual>& sources, double threshold, double weight,
+                    std::vector<Residual>& peaks) {
+  for (const Residual& source : sources) {
+    const double excess = std::abs(source.value) - threshold;
+    if (!(excess > 0.0) || source.count == 0) continue;
+    Residual peak = source;
+    peak.value = std::copysign(excess, source.value);
+    peak.weight = weight * source.area;
+    peak.cost = peak.weight * excess * excess;
+    peaks.push_back(peak);
+  }
+}
+
+// One dense sample of the union's boundary for the peak term, as last evaluated.
+struct PeakSample {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();      // where
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // u, from its nearest input point
+  double distance = -1.0;                               // to the input; < 0: not known (covered)
+  int triangle = -1;                                    // its nearest input triangle
+};
+
+// Union → input, for the peak term: per sample of seen_boundary_samples farther than
+// `threshold` from the input, ρ = the excess, weight `weight` × its area, linearised as in
+// surface_residuals. A sample is searched only if the bound from its last evaluation
+// (distance + how far it moved, the distance being 1-Lipschitz) could pass the threshold;
+// otherwise its last state is carried, which keeps the bound valid. In parallel, each state
+// written by one thread; `peaks` appended in sample order.
+void peak_surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance& to_input,
+                            const std::vector<SurfaceSample>& samples, double tolerance, double threshold, double weight,
+                            const std::vector<PeakSample>& previous, std::vector<PeakSample>& state,
+                            std::vector<Residual>& peaks) {
+  const SphereMeshDistance to_union(sphere_mesh);
+  const int count = static_cast<int>(samples.size());
+  const bool known = static_cast<int>(previous.size()) == count;
+  state.assign(count, PeakSample{});
+#pragma omp parallel for schedule(dynamic, 512)
+  for (int i = 0; i < count; ++i) {
+    if (!(samples[i].area > 0.0)) continue;
+    const Eigen::Vector3d x = sample_point(sphere_mesh.spheres, samples[i]);
+    if (known && previous[i].distance >= 0.0 && previous[i].distance + (x - previous[i].point).norm() <= threshold) {
+      state[i] = previous[i];
+      continue;
+    }
+    state[i].point = x;
+    if (to_union.signed_distance(x, -tolerance) < -tolerance) continue;  // covered
+    const TriangleMeshClosest nearest = closest_from(to_input, x, known ? previous[i].triangle : -1);
+    state[i].distance = nearest.distance;
+    state[i].triangle = nearest.triangle;
+    if (nearest.distance > 0.0) state[i].direction = (x - nearest.closest_point) / nearest.distance;
+  }
+  for (int i = 0; i < count; ++i) {
+    const double excess = state[i].distance - threshold;
+    if (!(excess > 0.0)) continue;  // a carried state is within the threshold
+    const SurfaceSample& sample = samples[i];
+    Residual peak;
+    peak.count = sample.count;
+    peak.sphere = sample.sphere;
+    peak.lambda = sample.lambda;
+    peak.value = excess;
+    peak.weight = weight * sample.area;
+    peak.cost = peak.weight * excess * excess;
+    peak.jacobian << state[i].direction, state[i].direction.dot(sample.normal);
+    peaks.push_back(peak);
   }
 }
 
@@ -457,10 +627,13 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
   const auto non_negative = [](double x) { return x >= 0.0 && std::isfinite(x); };
   if (options.iterations < 0 || !non_negative(options.proximity) || !non_negative(options.surface_weight) ||
       !(options.surface_scale > 0.0 && std::isfinite(options.surface_scale)) ||
-      !non_negative(options.radius_bound_factor) || !non_negative(options.move_bound_factor))
+      !non_negative(options.radius_bound_factor) || !non_negative(options.move_bound_factor) ||
+      !non_negative(options.peak_weight) || !(options.peak_threshold > 0.0 && options.peak_threshold <= 1.0))
     throw InputError(
-        "refine_level_spheres: iterations, proximity, surface_weight, radius_bound_factor and "
-        "move_bound_factor must be finite and >= 0, surface_scale finite and > 0");
+        "refine_level_spheres: iterations, proximity, surface_weight, radius_bound_factor, "
+        "move_bound_factor and peak_weight must be finite and >= 0, surface_scale finite and > 0, "
+        "peak_threshold in (0, 1]");
+  const double diagonal = bounding_box_diagonal(mesh.vertices);
 
   // Areas and radius bounds of the regions; the complex's edges (the pattern's off-diagonal
   // blocks); the input's distance tree and normals for the union → input term.
@@ -495,26 +668,75 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
   const TriangleMeshDistance to_input(mesh);
   const std::vector<Eigen::Vector3d> input_normals = triangle_normals(mesh);
 
+  // The peak term (the rounds after the first phase): distances beyond a threshold (a fraction
+  // of the largest) pay `peak_weight` times more, which lowers the maximum (the Hausdorff
+  // distance), which the squared and robust terms only trade against the means.
+  struct PeakTerm {
+    bool on = false;
+    double threshold = 0.0;
+    TrianglePoints inside;                // the input's points between its vertices
+    std::vector<SurfaceSample> boundary;  // seen_boundary_samples at the round's start
+  } peak;
+
   struct Evaluation {
-    std::vector<Residual> vertices, surface;
+    std::vector<Residual> vertices, surface, peaks;
+    std::vector<PeakSample> boundary;  // per sample of peak.boundary
+    std::vector<Residual> triangle_points;  // of the points `triangle_point`, in that order
+    std::vector<int> triangle_point;
     double value = 0.0;
   };
-  const std::vector<Residual> no_hints;
+  const std::vector<Residual> no_residuals;
+  const std::vector<PeakSample> no_samples;
   const auto evaluate = [&](const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) {
-    vertex_residuals(spheres, mesh.vertices, area, previous ? previous->vertices : no_hints, out.vertices);
-    if (term.weight > 0.0) surface_residuals(spheres, to_input, input_normals, complex_edges, term, previous ? previous->surface : no_hints,
-                                            out.surface);
+    std::vector<int> hint;
+    if (previous) {
+      hint.resize(previous->vertices.size());
+      for (std::size_t i = 0; i < hint.size(); ++i) hint[i] = previous->vertices[i].primitive;
+    }
+    input_residuals(spheres, mesh.vertices, area, hint, out.vertices);
+    if (term.weight > 0.0)
+      surface_residuals(spheres, to_input, input_normals, complex_edges, term,
+                        previous ? previous->surface : no_residuals, out.surface);
     out.value = cost_sum(out.vertices) + cost_sum(out.surface) + pull_value(spheres.spheres);
+    out.triangle_points.clear();
+    out.peaks.clear();
+    if (!peak.on) return;
+    // The distance is 1-Lipschitz: no point is farther from the union than a corner of its
+    // triangle plus the way to that corner, so only points that could pass the threshold are
+    // searched.
+    out.triangle_point.clear();
+    for (Eigen::Index i = 0; i < peak.inside.points.rows(); ++i) {
+      const Eigen::Index t = i / TrianglePoints::per_triangle;
+      double bound = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        const Residual& corner = out.vertices[mesh.triangles(t, k)];
+        if (corner.area > 0.0) bound = std::min(bound, std::abs(corner.value) + peak.inside.corner_distance(i, k));
+      }
+      if (bound > peak.threshold) out.triangle_point.push_back(static_cast<int>(i));
+    }
+    hint.assign(peak.inside.points.rows(), -1);
+    if (previous)
+      for (std::size_t j = 0; j < previous->triangle_point.size(); ++j)
+        hint[previous->triangle_point[j]] = previous->triangle_points[j].primitive;
+    input_residuals(spheres, peak.inside.points, peak.inside.area, hint, out.triangle_points, &out.triangle_point);
+    for (const std::vector<Residual>* part : {&out.vertices, &out.triangle_points})
+      peak_residuals(*part, peak.threshold, options.peak_weight, out.peaks);
+    if (term.weight > 0.0)
+      peak_surface_residuals(spheres, to_input, peak.boundary, term.tolerance, peak.threshold,
+                             options.peak_weight * term.weight, previous ? previous->boundary : no_samples,
+                             out.boundary, out.peaks);
+    out.value += cost_sum(out.peaks);
   };
 
   Evaluation current, trial_evaluation;
   evaluate(sphere_mesh, nullptr, current);
+  // One damped Gauss-Newton step on the current objective; false if no try lowered it.
   double damping = 1e-3;
-  for (int iteration = 0; iteration < options.iterations; ++iteration) {
+  const auto gauss_newton_step = [&]() {
     std::fill(blocks.begin(), blocks.end(), Eigen::Matrix4d::Zero());
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unknowns);
-    accumulate_normal_equations(pattern, current.vertices, blocks, gradient);
-    accumulate_normal_equations(pattern, current.surface, blocks, gradient);
+    for (const std::vector<Residual>* part : {&current.vertices, &current.surface, &current.peaks})
+      accumulate_normal_equations(pattern, *part, blocks, gradient);
     for (int s = 0; s < sphere_count; ++s)
       gradient.segment<4>(4 * s) +=
           options.proximity * region_area[s] * (sphere_mesh.spheres.row(s) - original.row(s)).transpose();
@@ -522,8 +744,7 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
     for (int s = 0; s < sphere_count; ++s) normal_diagonal.segment<4>(4 * s) = blocks[pattern.row_start[s]].diagonal();
     const double mean_diagonal = normal_diagonal.sum() / unknowns;
 
-    bool accepted = false;
-    for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+    for (int attempt = 0; attempt < 8; ++attempt) {
       Eigen::VectorXd diagonal_extra(unknowns);
       for (int k = 0; k < unknowns; ++k)
         diagonal_extra[k] =
@@ -558,15 +779,59 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
         sphere_mesh = std::move(trial);
         std::swap(current, trial_evaluation);
         damping = std::max(1e-6, damping * 0.3);
-        accepted = true;
-      } else {
-        damping *= 10.0;
+        return true;
       }
+      damping *= 10.0;
     }
-    if (!accepted) break;
+    return false;
+  };
+  const auto run_phase = [&]() {
+    damping = 1e-3;
+    for (int iteration = 0; iteration < options.iterations; ++iteration)
+      if (!gauss_newton_step()) break;
+  };
+
+  run_phase();
+  if (options.peak_weight > 0.0 && options.iterations > 0) {
+    peak.inside = triangle_points(mesh);
+    peak.on = true;
+    // Rounds: sample the boundary where it now is, measure the largest distance, run a phase
+    // on the peak term beyond a fraction of it. The phase can expose boundary its samples do
+    // not hold, so the result is the round whose spheres measured the smallest maximum.
+    SphereMesh best = sphere_mesh;
+    Evaluation best_evaluation;
+    double best_largest = std::numeric_limits<double>::infinity();
+    for (int round = 0;; ++round) {
+      if (term.weight > 0.0)
+        peak.boundary = seen_boundary_samples(sphere_mesh, kPeakBoundaryResolution,
+                                              surface_samples(sphere_mesh, complex_edges, term.resolution),
+                                              1e-3 * diagonal);
+      current.boundary.clear();  // a new layout: every sample is searched
+      // The largest distance: over the vertices and the boundary's samples, then over the
+      // triangles' points that could exceed it (the Lipschitz bound of `evaluate`).
+      peak.threshold = std::numeric_limits<double>::infinity();
+      evaluate(sphere_mesh, &current, trial_evaluation);
+      double largest = largest_distance(trial_evaluation.vertices);
+      for (const PeakSample& sample : trial_evaluation.boundary) largest = std::max(largest, sample.distance);
+      peak.threshold = largest;
+      evaluate(sphere_mesh, &trial_evaluation, current);
+      largest = std::max(largest, largest_distance(current.triangle_points));
+      if (!(largest < best_largest)) {
+        sphere_mesh = std::move(best);
+        current = std::move(best_evaluation);
+        break;
+      }
+      best = sphere_mesh;
+      best_largest = largest;
+      peak.threshold = options.peak_threshold * largest;
+      evaluate(sphere_mesh, &current, trial_evaluation);  // the objective with the peak term
+      std::swap(current, trial_evaluation);
+      best_evaluation = current;
+      if (round == kPeakRounds) break;
+      run_phase();
+    }
   }
-  const double value = current.value;
-  return value;
+  return current.value;
 }
 
 }  // namespace spheremesh

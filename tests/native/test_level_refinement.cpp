@@ -26,8 +26,9 @@ SphereMesh lone_spheres(std::initializer_list<Eigen::Vector4d> spheres) {
 }
 
 // One sphere, off centre and too small, against a unit icosphere whose vertices all lie on the
-// unit sphere: with the input → union term alone (no pull, no union → input term) the known
-// answer is the unit sphere itself (objective 0). The measured error must fall with it.
+// unit sphere: with the input → union term alone (no pull, no union → input term, no peak
+// phase) the known answer is the unit sphere itself (objective 0). The measured error must fall
+// with it.
 TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
   const TriangleMesh input = test_shapes::icosphere(3, 1.0);
   const SphereMesh one = lone_spheres({{0.1, -0.05, 0.0, 0.7}});
@@ -37,6 +38,7 @@ TEST(LevelRefinement, OneSphereMovesOntoTheSphereItApproximates) {
   options.iterations = 20;
   options.proximity = 0.0;
   options.surface_weight = 0.0;
+  options.peak_weight = 0.0;  // it would trade the means for the chord sag's maximum
   SphereMesh refined = one;
   const double value = refine_level_spheres(input, vertex_sphere, refined, options);
   EXPECT_LT(value, 1e-8);
@@ -178,7 +180,8 @@ TEST(LevelRefinement, ABulgeNoVertexSeesIsPulledIn) {
 
 // A hollow shell of slabs inside the unit sphere (regions: each input vertex to its nearest
 // shell sphere). Each step is kept only if it lowers the objective, so the result is never worse
-// than the start, whatever the number of steps, and the same call gives the same bits.
+// than the start, whatever the number of steps, and the same call gives the same bits. (The
+// peak phase, off here, changes the objective: its threshold depends on the first phase.)
 TEST(LevelRefinement, NeverRaisesTheObjectiveAndIsDeterministic) {
   const TriangleMesh input = test_shapes::icosphere(3, 1.0);
   const SphereMesh shell = test_shapes::hollow_shell(0.85, 0.05);
@@ -190,6 +193,7 @@ TEST(LevelRefinement, NeverRaisesTheObjectiveAndIsDeterministic) {
   }
   LevelRefinementOptions none;
   none.iterations = 0;
+  none.peak_weight = 0.0;
   SphereMesh start = shell;
   const double initial = refine_level_spheres(input, vertex_sphere, start, none);
   EXPECT_TRUE(start.spheres == shell.spheres) << "0 iterations change nothing";
@@ -197,6 +201,7 @@ TEST(LevelRefinement, NeverRaisesTheObjectiveAndIsDeterministic) {
   for (int iterations : {1, 3, 6}) {
     LevelRefinementOptions options;
     options.iterations = iterations;
+    options.peak_weight = 0.0;
     SphereMesh refined = shell, again = shell;
     const double value = refine_level_spheres(input, vertex_sphere, refined, options);
     EXPECT_LE(value, previous);
@@ -212,6 +217,43 @@ TEST(LevelRefinement, NeverRaisesTheObjectiveAndIsDeterministic) {
   refine_level_spheres(input, vertex_sphere, refined);
   const ApproximationError after = measure_error(input, refined, kSampling);
   EXPECT_LT(after.mean_input_to_approximation, before.mean_input_to_approximation);
+}
+
+// A unit icosphere with one vertex pulled out to radius 1.5 (a spike), approximated by one
+// sphere. The squared terms weigh the spike by its small area and leave it about 0.5 outside
+// the sphere; the peak phase (distances beyond 0.7 of the largest pay 1000 times more) trades
+// the means for the maximum: the sphere moves and grows toward the spike, and the maximum must
+// fall to near the threshold (measured 0.496 → 0.354), the mean rising by far less than the
+// maximum falls (measured 0.006 → 0.060).
+TEST(LevelRefinement, PeakPhaseLowersTheLargestDistance) {
+  TriangleMesh input = test_shapes::icosphere(3, 1.0);
+  input.vertices.row(0) *= 1.5;
+  const SphereMesh one = lone_spheres({{0.0, 0.0, 0.0, 1.0}});
+  const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
+  LevelRefinementOptions squared_only;
+  squared_only.peak_weight = 0.0;
+  SphereMesh without_peak = one, with_peak = one;
+  refine_level_spheres(input, vertex_sphere, without_peak, squared_only);
+  refine_level_spheres(input, vertex_sphere, with_peak);
+  const ApproximationError before = measure_error(input, without_peak, kSampling);
+  const ApproximationError after = measure_error(input, with_peak, kSampling);
+  EXPECT_GT(before.hausdorff, 0.45);
+  EXPECT_LT(after.hausdorff, 0.75 * before.hausdorff);
+  EXPECT_LT(after.mean_input_to_approximation - before.mean_input_to_approximation,
+            0.5 * (before.hausdorff - after.hausdorff));
+  const Eigen::Vector3d towards_spike = input.vertices.row(0).transpose().normalized();
+  EXPECT_GT((with_peak.spheres.row(0).head<3>() - without_peak.spheres.row(0).head<3>()).dot(towards_spike), 0.0);
+}
+
+TEST(LevelRefinement, RejectsAPeakThresholdOutsideZeroToOne) {
+  const TriangleMesh input = test_shapes::icosphere(1, 1.0);
+  const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
+  for (double threshold : {0.0, 1.5, -0.2}) {
+    LevelRefinementOptions options;
+    options.peak_threshold = threshold;
+    SphereMesh one = lone_spheres({{0.0, 0.0, 0.0, 1.0}});
+    EXPECT_THROW(refine_level_spheres(input, vertex_sphere, one, options), InputError) << threshold;
+  }
 }
 
 TEST(LevelRefinement, RejectsMismatchedRegions) {

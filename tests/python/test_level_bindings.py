@@ -42,10 +42,15 @@ assert m12(refined) < m12(plain), (m12(refined), m12(plain))
 # Deterministic, and refine=0 is the decimation's level.
 assert np.array_equal(hierarchy.level(45, refine=8).spheres, refined.spheres)
 assert np.array_equal(hierarchy.level(45, refine=0).spheres, plain.spheres)
-try:
-    hierarchy.level(45, refine=-1)
-except ValueError as error:
-    assert "refine" in str(error)
-else:
-    raise AssertionError("refine=-1 accepted")
+# peak_weight=0 skips the peak rounds: another fit, still better than the plain level.
+squared_only = hierarchy.level(45, refine=8, peak_weight=0.0)
+assert not np.array_equal(squared_only.spheres, refined.spheres)
+assert m12(squared_only) < m12(plain), (m12(squared_only), m12(plain))
+for arguments in ({"refine": -1}, {"refine": 8, "peak_weight": -1.0}, {"refine": 8, "peak_weight": float("nan")}):
+    try:
+        hierarchy.level(45, **arguments)
+    except ValueError as error:
+        assert next(iter(arguments.keys() - {"refine"}), "refine") in str(error), error
+    else:
+        raise AssertionError(f"{arguments} accepted")
 print("ok")

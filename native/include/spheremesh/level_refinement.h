@@ -11,7 +11,7 @@
 namespace spheremesh {
 
 struct LevelRefinementOptions {
-  int iterations = 8;  // Gauss-Newton steps (each accepted only if the objective decreases)
+  int iterations = 8;  // Gauss-Newton steps of each phase (each kept only if the objective decreases)
   // Weight of a pull of every sphere (x, y, z, r) toward where the decimation put it, relative
   // to its region's area: Σ_s proximity · area_s · |s − s_original|², part of the objective.
   // Keeps directions the input does not see (a slab's sphere sliding in its plane) from
@@ -36,6 +36,13 @@ struct LevelRefinementOptions {
   // other model's rises by more than 0.005 (docs/algorithm.md, "The move bound of the last
   // fit"). Large values (1e6) for none.
   double move_bound_factor = 1.25;
+  // The peak rounds after the first phase: distances beyond peak_threshold × the largest at a
+  // round's start pay peak_weight times the area they stand for on their excess, squared. They
+  // lower the Hausdorff distance of nine models of the table and leave the tenth's (hand 2.06 →
+  // 1.75% of the diagonal), the means moving by 0.011 at most (docs/algorithm.md, "The peak
+  // rounds"). 0 = none.
+  double peak_weight = 1000.0;
+  double peak_threshold = 0.7;  // in (0, 1]
 };
 
 /// Objective, in the input's units:
@@ -54,11 +61,22 @@ struct LevelRefinementOptions {
 /// width)] and every centre's move from the start to move_bound_factor × max(that width, its
 /// radius) plus the radius's growth (along the move), and keeps the step only if the objective
 /// drops (else the damping rises; at most 8 tries). The objective therefore never increases.
+/// Then, unless peak_weight is 0, two rounds of `iterations` steps each add the peak term
+///   peak_weight · Σ_k w_k max(0, |ρ_k| − τ)²,  τ = peak_threshold · max_k |ρ_k| at its start,
+/// over the vertices, 7 points inside every input triangle (w_k a seventh of its area; searched
+/// only where every corner's distance plus the way to it exceeds τ) and samples of the union's
+/// boundary seen from outside, taken anew at each round's start (the vertices of its boundary
+/// mesh on a 64-cell grid, and the fixed layout's samples that reach the exterior of that
+/// grid's flood fill: the walls of enclosed voids, which the measure fills, do not count), so
+/// that the largest distances, which the squared and robust terms trade against the means,
+/// fall. The result is the round whose spheres had the smallest max_k |ρ_k| (the first phase's
+/// if no round lowered it).
 /// `vertex_sphere`: per vertex of `mesh`, its region's sphere (SphereMeshLevel::vertex_sphere).
 /// The normal matrix is sparse (4×4 blocks for spheres sharing a primitive; one symbolic
 /// analysis, a sparse LDLᵀ per try); distances are computed on all cores, sums in a fixed order,
-/// so the result does not depend on the number of threads. Returns the final objective. Throws
-/// InputError if the sizes disagree or the sphere-mesh is invalid.
+/// so the result does not depend on the number of threads. Returns the final objective (with
+/// the peak term if there was a second phase). Throws InputError if the sizes disagree, an
+/// option is out of range or the sphere-mesh is invalid.
 double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
                             SphereMesh& sphere_mesh, const LevelRefinementOptions& options = {});
 
