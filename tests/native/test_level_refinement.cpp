@@ -1,6 +1,7 @@
 // refine_level_spheres: the last fit of an extracted level against its input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <initializer_list>
 #include <vector>
 
@@ -243,6 +244,37 @@ TEST(LevelRefinement, PeakPhaseLowersTheLargestDistance) {
             0.5 * (before.hausdorff - after.hausdorff));
   const Eigen::Vector3d towards_spike = input.vertices.row(0).transpose().normalized();
   EXPECT_GT((with_peak.spheres.row(0).head<3>() - without_peak.spheres.row(0).head<3>()).dot(towards_spike), 0.0);
+}
+
+// Levels of no volume (radius-0 spheres: a point, a sheet of no thickness) have no boundary
+// mesh for the peak rounds to sample (and no surface the measure accepts); the fit must still
+// run and grow them onto the input.
+TEST(LevelRefinement, LevelsOfNoVolumeAreFitted) {
+  const TriangleMesh sphere = test_shapes::icosphere(2, 1.0);
+  SphereMesh point = lone_spheres({{0.0, 0.0, 0.0, 0.0}});
+  refine_level_spheres(sphere, std::vector<int>(sphere.vertices.rows(), 0), point);
+  EXPECT_GT(point.spheres(0, 3), 0.5);
+
+  const TriangleMesh box = fixtures::box(1.0, 1.0, 0.2, 3);
+  SphereMesh sheet = lone_spheres({{-0.4, -0.4, 0.0, 0.0}, {0.4, -0.4, 0.0, 0.0}, {0.0, 0.4, 0.0, 0.0}});
+  sheet.triangles.resize(1, 3);
+  sheet.triangles << 0, 1, 2;
+  std::vector<int> nearest(box.vertices.rows());
+  for (Eigen::Index i = 0; i < box.vertices.rows(); ++i) {
+    Eigen::Index s;
+    (sheet.spheres.leftCols<3>().rowwise() - box.vertices.row(i)).rowwise().squaredNorm().minCoeff(&s);
+    nearest[i] = static_cast<int>(s);
+  }
+  const SphereMesh start = sheet;
+  const double value = refine_level_spheres(box, nearest, sheet);
+  EXPECT_TRUE(std::isfinite(value));
+  EXPECT_TRUE(sheet.spheres.allFinite());
+  EXPECT_GT(sheet.spheres.col(3).minCoeff(), 0.05) << "the sheet thickens toward the box's half height, 0.1";
+  SphereMesh thin = start;  // thick enough for the measure to see
+  thin.spheres.col(3).setConstant(0.03);
+  const ApproximationError before = measure_error(box, thin, kSampling), after = measure_error(box, sheet, kSampling);
+  EXPECT_LT(after.mean_input_to_approximation, before.mean_input_to_approximation);
+  EXPECT_LT(after.hausdorff, before.hausdorff);
 }
 
 TEST(LevelRefinement, RejectsAPeakThresholdOutsideZeroToOne) {
