@@ -58,6 +58,12 @@ class Approximate(unittest.TestCase):
         self.assertNotEqual(outputs[0], plain.stdout, "--refine moved no sphere")
         default = run("approximate", ELEPHANT, "--spheres", "45")
         self.assertNotEqual(default.stdout, plain.stdout, "the default is not refined")
+        # --peak-weight 0 leaves the peak rounds out: another fit, recorded in the parameters.
+        squared_only = run("approximate", ELEPHANT, "--spheres", "45", "--peak-weight", "0")
+        self.assertEqual(squared_only.returncode, 0, squared_only.stderr)
+        self.assertNotEqual(squared_only.stdout, default.stdout)
+        self.assertEqual(json.loads(squared_only.stdout)["parameters"]["peak_weight"], 0)
+        self.assertEqual(json.loads(default.stdout)["parameters"]["peak_weight"], 1000)
 
     def test_bad_input_is_one_line_naming_the_file(self):
         for args, fragment in [
@@ -68,6 +74,7 @@ class Approximate(unittest.TestCase):
             (("approximate", ELEPHANT), "--spheres"),
             (("approximate", ELEPHANT, "--spheres", "5", "--bogus"), "--bogus"),
             (("approximate", ELEPHANT, "--spheres", "5", "--sigma", "-1"), "sigma"),
+            (("approximate", ELEPHANT, "--spheres", "5", "--peak-weight", "-1"), "--peak-weight"),
             (("frobnicate",), "frobnicate"),
         ]:
             with self.subTest(args=args):
