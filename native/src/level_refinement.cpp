@@ -329,13 +329,7 @@ std::vector<SurfaceSample> seen_boundary_samples(const SphereMesh& sphere_mesh, 
   const BoundaryMesh boundary = boundary_mesh(to_union, resolution, true);
   const TriangleMesh outer = boundary_part(boundary, false);
   const int count = static_cast<int>(outer.vertices.rows());
-  std::vector<double> area(count, 0.0);
-  for (Eigen::Index t = 0; t < outer.triangles.rows(); ++t) {
-    const Eigen::Vector3d a = outer.vertices.row(outer.triangles(t, 0)), b = outer.vertices.row(outer.triangles(t, 1)),
-                          c = outer.vertices.row(outer.triangles(t, 2));
-    const double third = (b - a).cross(c - a).norm() / 6.0;
-    for (int k = 0; k < 3; ++k) area[outer.triangles(t, k)] += third;
-  }
+  const Eigen::VectorXd area = vertex_areas(outer);
   std::vector<SurfaceSample> samples(count);
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < count; ++i) {
@@ -560,15 +554,8 @@ RegionMeasures region_measures(const TriangleMesh& mesh, const std::vector<int>&
   const Eigen::Index n = mesh.vertices.rows();
   const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
   RegionMeasures measures;
-  Eigen::VectorXd& area = measures.vertex_area;
-  area = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd& area = measures.vertex_area = vertex_areas(mesh);
   measures.region_area = Eigen::VectorXd::Zero(sphere_count);
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
-                          c = mesh.vertices.row(mesh.triangles(t, 2));
-    const double third = (b - a).cross(c - a).norm() / 6.0;
-    for (int k = 0; k < 3; ++k) area[mesh.triangles(t, k)] += third;
-  }
   WidthProjections projections;
   width_projections(mesh.vertices, projections);
   std::vector<WidthIntervals> widths(sphere_count, WidthIntervals::empty());

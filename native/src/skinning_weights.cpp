@@ -236,14 +236,7 @@ Eigen::SparseMatrix<double> cotangent_laplacian(const TriangleMesh& mesh) {
 }
 
 Eigen::VectorXd lumped_mass(const TriangleMesh& mesh) {
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(mesh.vertices.rows());
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const auto c = mesh.triangles.row(t);
-    const Eigen::Vector3d a = mesh.vertices.row(c[1]) - mesh.vertices.row(c[0]);
-    const Eigen::Vector3d b = mesh.vertices.row(c[2]) - mesh.vertices.row(c[0]);
-    const double third_area = a.cross(b).norm() / 6.0;
-    for (int k = 0; k < 3; ++k) mass[c[k]] += third_area;
-  }
+  const Eigen::VectorXd mass = vertex_areas(mesh);
   // Floor relative to the mean so that isolated or zero-area vertices keep the system definite.
   const double floor = 1e-8 * std::max(mass.mean(), std::numeric_limits<double>::min());
   return mass.cwiseMax(floor);

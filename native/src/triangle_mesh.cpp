@@ -28,4 +28,16 @@ double bounding_box_diagonal(const Vertices& vertices) {
   return (vertices.colwise().maxCoeff() - vertices.colwise().minCoeff()).norm();
 }
 
+Eigen::VectorXd vertex_areas(const TriangleMesh& mesh) {
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(mesh.vertices.rows());
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const auto corner = mesh.triangles.row(t);
+    const Eigen::Vector3d a = mesh.vertices.row(corner[1]) - mesh.vertices.row(corner[0]);
+    const Eigen::Vector3d b = mesh.vertices.row(corner[2]) - mesh.vertices.row(corner[0]);
+    const double third = a.cross(b).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) area[corner[k]] += third;
+  }
+  return area;
+}
+
 }  // namespace spheremesh

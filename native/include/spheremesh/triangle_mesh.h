@@ -23,4 +23,8 @@ void validate_mesh(const TriangleMesh& mesh);
 /// Diagonal of the axis-aligned bounding box (0 for fewer than two distinct points).
 double bounding_box_diagonal(const Vertices& vertices);
 
+/// Per vertex, a third of the area of every triangle it is a corner of (its barycentric area;
+/// 0 for a vertex of no triangle), summed in triangle order.
+Eigen::VectorXd vertex_areas(const TriangleMesh& mesh);
+
 }  // namespace spheremesh
