@@ -188,6 +188,7 @@ def write_report(rows, out, tool, refine):
         "the union's boundary area and how far their walls get from the input. Sphere-meshes by",
         f"`spheremesh approximate --refine {refine}`: "
         + ("the decimation's spheres, then that many steps of the level's last fit against the input"
+           " and two peak rounds of as many on the distances beyond 0.7 of the largest"
            " (docs/algorithm.md)." if refine > 0 else "the decimation's spheres, no last fit."),
         "QEM: OpenMesh's decimater (quadrics + normal-flip veto) to as many vertices as spheres;",
         "where the input's holes stall its collapses above that (elephant-with-holes), `spheremesh",
