@@ -1,8 +1,9 @@
 #pragma once
 // An optional last fit of an extracted level against its input (not in the paper): the spheres
 // (centres and radii) are moved to reduce the squared distances between the input and the
-// union (both ways), by damped Gauss-Newton steps. The complex, the regions and the hierarchy
-// are left as they are, so the hierarchy record and its refit are unaffected.
+// union (both ways), then the largest of them, by damped Gauss-Newton steps. The complex, the
+// regions and the hierarchy are left as they are, so the hierarchy record and its refit are
+// unaffected.
 #include <vector>
 
 #include "spheremesh/sphere_mesh.h"
@@ -75,7 +76,7 @@ struct LevelRefinementOptions {
 /// The normal matrix is sparse (4×4 blocks for spheres sharing a primitive; one symbolic
 /// analysis, a sparse LDLᵀ per try); distances are computed on all cores, sums in a fixed order,
 /// so the result does not depend on the number of threads. Returns the final objective (with
-/// the peak term if there was a second phase). Throws InputError if the sizes disagree, an
+/// the kept round's peak term, if there were rounds). Throws InputError if the sizes disagree, an
 /// option is out of range or the sphere-mesh is invalid.
 double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
                             SphereMesh& sphere_mesh, const LevelRefinementOptions& options = {});
