@@ -348,7 +348,7 @@ std::vector<SurfaceSample> seen_boundary_samples(const SphereMesh& sphere_mesh, 
   for (int i = 0; i < static_cast<int>(layout.size()); ++i) {
     if (!(layout[i].area > 0.0)) continue;
     const Eigen::Vector3d x = sample_point(sphere_mesh.spheres, layout[i]) + offset * layout[i].normal;
-    seen[i] = to_union.signed_distance(x) > 0.0 && reaches_exterior(boundary, to_union, x);
+    seen[i] = reaches_exterior(boundary, to_union, x);  // false inside the union
   }
   for (std::size_t i = 0; i < layout.size(); ++i)
     if (seen[i]) samples.push_back(layout[i]);
