@@ -95,22 +95,25 @@ int main(int argc, char** argv) {
       const auto quadrics = spheremesh::vertex_quadrics(mesh, adjacency, importance, options.point_pull);
       const auto widths = spheremesh::vertex_widths(mesh, adjacency);
     });
-    size_t peak_bytes = 0;
-    const double hierarchy_ms = best_of(repeat, [&] {
-      const size_t base = heap_in_use.load();
-      heap_peak = base;
-      const spheremesh::CollapseHierarchy h = spheremesh::build_hierarchy(mesh, options);
-      peak_bytes = heap_peak.load() - base;
-    });
-
     std::vector<float> positions(mesh.vertices.size());
     for (Eigen::Index i = 0; i < mesh.vertices.size(); ++i) positions[i] = static_cast<float>(mesh.vertices.data()[i]);
     std::vector<unsigned int> indices(mesh.triangles.data(), mesh.triangles.data() + mesh.triangles.size());
     std::vector<unsigned int> simplified(indices.size());
-    const double meshopt_ms = best_of(repeat, [&] {
-      meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
-                       mesh.vertices.rows(), 3 * sizeof(float), 300, 1.0f, 0, nullptr);
-    });
+    // The two alternate, run by run, so that a change in this VM's speed meets both alike.
+    size_t peak_bytes = 0;
+    double hierarchy_ms = 1e300, meshopt_ms = 1e300;
+    for (int run = 0; run < repeat; ++run) {
+      hierarchy_ms = std::min(hierarchy_ms, best_of(1, [&] {
+        const size_t base = heap_in_use.load();
+        heap_peak = base;
+        const spheremesh::CollapseHierarchy h = spheremesh::build_hierarchy(mesh, options);
+        peak_bytes = heap_peak.load() - base;
+      }));
+      meshopt_ms = std::min(meshopt_ms, best_of(1, [&] {
+        meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
+                         mesh.vertices.rows(), 3 * sizeof(float), 300, 1.0f, 0, nullptr);
+      }));
+    }
     const double triangles = static_cast<double>(mesh.triangles.rows());
     std::printf("%-22s %9lld %9.1f %12.1f %11.1f %10.0f %12.1f %8.2f\n", name,
                 static_cast<long long>(mesh.triangles.rows()), init_ms, hierarchy_ms,
