@@ -55,13 +55,16 @@ double ms_since(Clock::time_point start) {
 }
 
 template <typename F>
+double ms_of(F&& f) {
+  const auto start = Clock::now();
+  f();
+  return ms_since(start);
+}
+
+template <typename F>
 double best_of(int repeat, F&& f) {
   double best = 1e300;
-  for (int i = 0; i < repeat; ++i) {
-    const auto start = Clock::now();
-    f();
-    best = std::min(best, ms_since(start));
-  }
+  for (int i = 0; i < repeat; ++i) best = std::min(best, ms_of(f));
   return best;
 }
 
@@ -103,13 +106,13 @@ int main(int argc, char** argv) {
     size_t peak_bytes = 0;
     double hierarchy_ms = 1e300, meshopt_ms = 1e300;
     for (int run = 0; run < repeat; ++run) {
-      hierarchy_ms = std::min(hierarchy_ms, best_of(1, [&] {
+      hierarchy_ms = std::min(hierarchy_ms, ms_of([&] {
         const size_t base = heap_in_use.load();
         heap_peak = base;
         const spheremesh::CollapseHierarchy h = spheremesh::build_hierarchy(mesh, options);
         peak_bytes = heap_peak.load() - base;
       }));
-      meshopt_ms = std::min(meshopt_ms, best_of(1, [&] {
+      meshopt_ms = std::min(meshopt_ms, ms_of([&] {
         meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
                          mesh.vertices.rows(), 3 * sizeof(float), 300, 1.0f, 0, nullptr);
       }));
