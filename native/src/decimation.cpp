@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <queue>
 #include <string>
 #include <vector>
 
@@ -18,26 +17,89 @@
 namespace spheremesh {
 namespace {
 
-// The queue holds at most one current entry per node: its cheapest pair when the entry was made
-// (an entry pushed later supersedes it; superseded ones are dropped when they surface). Costs
-// of a node's other pairs are at least that, and pairs with a node made later are covered by
-// the new node's own entry, so a popped entry whose partner has since been merged is a valid
-// lower bound: it is re-scored then (lazily) and pushed again. An entry is current when its
-// stamp matches its node's (version stamps, no float comparison).
+// The queue holds one entry per node that has a pair: its cheapest pair when the entry was set.
+// Costs of a node's other pairs are at least that, and pairs with a node made later are covered
+// by the new node's own entry. When a node is merged, every node whose entry names it is a
+// neighbour of the new node and is re-scored then, so every entry names two alive nodes and
+// their pair's exact cost (an alive pair's cost never changes): nothing in the queue is stale.
 //
 // Re-scoring is cheap: a pair's cost changes only when one of its nodes is merged away, so each
 // node remembers its few cheapest pairs (including those with nodes made since its scan) and
 // only rescans all its neighbours when none of the remembered ones is known to be its best.
-struct Candidate {
-  double cost;
-  int node, partner;
-  unsigned stamp;
-  bool operator>(const Candidate& o) const {
-    // Ties broken by ids so that the order, and so the hierarchy, is deterministic.
-    return cost != o.cost ? cost > o.cost : (node != o.node ? node > o.node : partner > o.partner);
+//
+// A 4-ary heap, indexed by node so that an entry is changed or removed in place; ties are broken
+// by node id, so that the order, and so the hierarchy, is deterministic.
+class PairQueue {
+ public:
+  struct Entry {
+    double cost;
+    int node, partner;
+  };
+
+  explicit PairQueue(int nodes) : position_(nodes, -1) { heap_.reserve(nodes / 2 + 1); }
+  bool empty() const { return heap_.empty(); }
+  const Entry& top() const { return heap_.front(); }
+  // The partner of node's entry, or -1 if it has none.
+  int partner_of(int node) const { return position_[node] < 0 ? -1 : heap_[position_[node]].partner; }
+
+  void set(int node, double cost, int partner) {
+    const Entry entry{cost, node, partner};
+    int i = position_[node];
+    if (i < 0) {
+      i = static_cast<int>(heap_.size());
+      heap_.push_back(entry);
+    }
+    if (i > 0 && before(entry, heap_[(i - 1) / 4])) sift_up(i, entry);
+    else sift_down(i, entry);
   }
+
+  void erase(int node) {
+    const int i = position_[node];
+    if (i < 0) return;
+    position_[node] = -1;
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    if (i == static_cast<int>(heap_.size())) return;
+    if (i > 0 && before(last, heap_[(i - 1) / 4])) sift_up(i, last);
+    else sift_down(i, last);
+  }
+
+ private:
+  static bool before(const Entry& a, const Entry& b) {
+    return a.cost != b.cost ? a.cost < b.cost : a.node < b.node;
+  }
+  void place(int i, const Entry& entry) {
+    heap_[i] = entry;
+    position_[entry.node] = i;
+  }
+  void sift_up(int i, const Entry& entry) {
+    while (i > 0) {
+      const int parent = (i - 1) / 4;
+      if (!before(entry, heap_[parent])) break;
+      place(i, heap_[parent]);
+      i = parent;
+    }
+    place(i, entry);
+  }
+  void sift_down(int i, const Entry& entry) {
+    const int size = static_cast<int>(heap_.size());
+    for (;;) {
+      const int first = 4 * i + 1;
+      if (first >= size) break;
+      int best = first;
+      const int end = std::min(first + 4, size);
+      for (int c = first + 1; c < end; ++c)
+        if (before(heap_[c], heap_[best])) best = c;
+      if (!before(heap_[best], entry)) break;
+      place(i, heap_[best]);
+      i = best;
+    }
+    place(i, entry);
+  }
+
+  std::vector<Entry> heap_;
+  std::vector<int> position_;  // per node: its entry's index in heap_, or -1
 };
-using CandidateQueue = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>>;
 
 // A node's cheapest known pairs, sorted by cost: filled by its scans and by the scans of nodes
 // made next to it later. Pairs with merged partners are purged. Pairs that did not fit cost at
@@ -50,6 +112,21 @@ struct PairMemory {
   double forgotten_floor;
   bool flips_skipped;  // a scan left out pairs that flipped then: rescan before trusting it
 };
+
+// Asks for the cache line at `address`. A loop of nothing but __builtin_prefetch calls has no
+// effect the optimiser must keep, and GCC deletes it (C++ loops are assumed to do something);
+// the empty volatile asm that uses the address keeps it.
+inline void prefetch(const void* address) {
+  __builtin_prefetch(address);
+  asm volatile("" : : "r"(address));
+}
+
+// Asks for every cache line of `object`.
+template <typename T>
+void prefetch_object(const T& object) {
+  const char* bytes = reinterpret_cast<const char*>(&object);
+  for (size_t offset = 0; offset < sizeof(T); offset += 64) prefetch(bytes + offset);
+}
 
 Normalization normalization_of(const Vertices& vertices) {
   Normalization n;
@@ -66,7 +143,7 @@ class Decimator {
  public:
   Decimator(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
             const DecimationOptions& options, const Eigen::VectorXd& importance)
-      : mesh_(mesh), options_(options) {
+      : mesh_(mesh), options_(options), queue_(2 * static_cast<int>(mesh.vertices.rows())) {
     const int n = static_cast<int>(mesh.vertices.rows());
     const int max_nodes = 2 * n;
     leaf_count_ = n;
@@ -82,13 +159,12 @@ class Decimator {
     for (int i = 0; i < n; ++i) centre_[i] = mesh.vertices.row(i).transpose();
     slot_centre_.assign(centre_.begin(), centre_.begin() + n);
     merged_.assign(max_nodes, 0);
-    stamp_.assign(max_nodes, 0);
     memory_.resize(n);
     neighbours_.resize(n);
     incident_triangles_.resize(n);
-    corner_nodes_.resize(mesh.triangles.rows());
+    corner_slots_.resize(mesh.triangles.rows());
     for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-      for (int k = 0; k < 3; ++k) corner_nodes_[t][k] = mesh.triangles(t, k);
+      for (int k = 0; k < 3; ++k) corner_slots_[t][k] = mesh.triangles(t, k);
     for (int i = 0; i < n; ++i) {
       neighbours_[i].assign(adjacency.neighbours.begin() + adjacency.neighbour_offsets[i],
                             adjacency.neighbours.begin() + adjacency.neighbour_offsets[i + 1]);
@@ -146,13 +222,7 @@ class Decimator {
         seed_queue(!allow_flips);
         continue;
       }
-      const Candidate top = queue_.top();
-      queue_.pop();
-      if (merged_[top.node] || top.stamp != stamp_[top.node]) continue;  // superseded
-      if (merged_[top.partner]) {
-        rescore(top.node);  // partner merged away: re-score lazily
-        continue;
-      }
+      const PairQueue::Entry top = queue_.top();
       const SphereFit fit = fit_pair(top.node, top.partner);
       if (!allow_flips && flips_a_triangle(top.node, top.partner, fit.sphere.head<3>())) {
         rejected_since_seed = true;
@@ -186,10 +256,6 @@ class Decimator {
   PairMemory& memory_of(int node) { return memory_[slot_[node]]; }
   const PairMemory& memory_of(int node) const { return memory_[slot_[node]]; }
 
-  void push_entry(int u, double cost, int partner) {
-    queue_.push({cost, u, partner, ++stamp_[u]});
-  }
-
   // Scores every pair of u, remembers the cheapest, pushes the best (with `check_flips`, only
   // pairs that flip nothing count; when every pair flips, u waits for a re-seed). New
   // neighbours learn their pair's cost, so that they need not rescan for it.
@@ -197,21 +263,22 @@ class Decimator {
     forget_pairs(u);
     // The partners' data is scattered: ask for all of it at once, so that the cache misses
     // overlap instead of each fit waiting for its own.
-    const auto prefetch = [](const auto& object) {
-      const char* bytes = reinterpret_cast<const char*>(&object);
-      for (size_t offset = 0; offset < sizeof(object); offset += 64) __builtin_prefetch(bytes + offset);
-    };
     for (const int v : neighbours_of(u)) {
       const int b = slot_[v];
-      prefetch(quadric_[b]);
-      prefetch(width_[b]);
-      prefetch(slot_centre_[b]);
-      prefetch(memory_[b]);
+      prefetch_object(quadric_[b]);
+      prefetch_object(width_[b]);
+      prefetch_object(slot_centre_[b]);
+      prefetch_object(memory_[b]);
     }
     for (const int v : neighbours_of(u)) {
       const SphereFit fit = fit_pair(u, v);
-      // A new node's pairs are new to its neighbours too.
-      if (is_new) remember_pair(v, fit.cost, u);
+      // A new node's pairs are new to its neighbours too, and a neighbour whose entry named one
+      // of the merged nodes is re-scored now.
+      if (is_new) {
+        remember_pair(v, fit.cost, u);
+        const int partner = queue_.partner_of(v);
+        if (partner >= 0 && merged_[partner]) rescore(v);
+      }
       if (check_flips && fit.cost < worst_remembered(u) &&
           flips_a_triangle(u, v, fit.sphere.head<3>())) {
         memory_of(u).flips_skipped = true;
@@ -269,8 +336,8 @@ class Decimator {
 
   void push_remembered_best(int u) {
     const PairMemory& memory = memory_of(u);
-    if (memory.count > 0) push_entry(u, memory.cost[0], memory.partner[0]);
-    else ++stamp_[u];
+    if (memory.count > 0) queue_.set(u, memory.cost[0], memory.partner[0]);
+    else queue_.erase(u);
   }
 
   // u's best partner was merged away: its next best is the cheapest remembered pair still alive
@@ -291,34 +358,35 @@ class Decimator {
   // What the flip test of u and v reads: triangles, their corners, the corners' centres,
   // chains of loads from scattered memory. Asking for each level of all the triangles before
   // reading it lets their misses overlap.
-  void prefetch_flip_test(int u, int v) const {
-    for (const int node : {u, v})
-      for (const int t : incident_triangles_[slot_[node]]) __builtin_prefetch(&corner_nodes_[t]);
-    for (const int node : {u, v})
-      for (const int t : incident_triangles_[slot_[node]])
-        for (const int corner : corner_nodes_[t]) __builtin_prefetch(&slot_centre_[slot_[corner]]);
+  void prefetch_flip_test(int a, int b) const {
+    for (const int slot : {a, b})
+      for (const int t : incident_triangles_[slot]) prefetch(&corner_slots_[t]);
+    for (const int slot : {a, b})
+      for (const int t : incident_triangles_[slot])
+        for (const int corner : corner_slots_[t]) prefetch(&slot_centre_[corner]);
   }
 
   // Would moving u and v to `centre` turn a surviving triangle of the complex over?
   bool flips_a_triangle(int u, int v, const Eigen::Vector3d& centre) {
-    prefetch_flip_test(u, v);
-    for (const int node : {u, v}) {
-      for (const int t : incident_triangles_[slot_[node]]) {
-        const std::array<int, 3>& corner = corner_nodes_[t];
+    const int a = slot_[u], b = slot_[v];
+    prefetch_flip_test(a, b);
+    for (const int slot : {a, b}) {
+      for (const int t : incident_triangles_[slot]) {
+        const std::array<int, 3>& corner = corner_slots_[t];
         if (corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) continue;
         int moving = -1, staying = 0;
         for (int k = 0; k < 3; ++k) {
-          if (corner[k] == u || corner[k] == v) {
+          if (corner[k] == a || corner[k] == b) {
             if (moving >= 0) staying = -1;  // holds both: it degenerates into an edge
             moving = k;
           }
         }
         if (staying < 0 || moving < 0) continue;
-        const Eigen::Vector3d& a = slot_centre_[slot_[corner[(moving + 1) % 3]]];
-        const Eigen::Vector3d& b = slot_centre_[slot_[corner[(moving + 2) % 3]]];
-        const Eigen::Vector3d& c = slot_centre_[slot_[corner[moving]]];
-        const Eigen::Vector3d before = (a - c).cross(b - c);
-        const Eigen::Vector3d after = (a - centre).cross(b - centre);
+        const Eigen::Vector3d& p = slot_centre_[corner[(moving + 1) % 3]];
+        const Eigen::Vector3d& q = slot_centre_[corner[(moving + 2) % 3]];
+        const Eigen::Vector3d& c = slot_centre_[corner[moving]];
+        const Eigen::Vector3d before = (p - c).cross(q - c);
+        const Eigen::Vector3d after = (p - centre).cross(q - centre);
         if (before.dot(after) < 0.0) return true;
       }
     }
@@ -333,6 +401,8 @@ class Decimator {
     centre_[w] = slot_centre_[slot] = fit.sphere.head<3>();
     radius_[w] = fit.sphere[3];
     merged_[u] = merged_[v] = 1;
+    queue_.erase(u);
+    queue_.erase(v);
     --alive_count_;
     record.children.push_back({u, v});
     record.collapse_cost.push_back(fit.cost);
@@ -350,23 +420,24 @@ class Decimator {
     nw.swap(merge_buffer_);
     std::vector<int>().swap(nv);
     // Each list's header, then its entries, for all of them before any is read.
-    for (const int x : nw) __builtin_prefetch(&neighbours_of(x));
-    for (const int x : nw) __builtin_prefetch(neighbours_of(x).data());
+    for (const int x : nw) prefetch(&neighbours_of(x));
+    for (const int x : nw) prefetch(neighbours_of(x).data());
     for (const int x : nw) {
       std::vector<int>& nx = neighbours_of(x);
       nx.erase(std::remove_if(nx.begin(), nx.end(), [&](int y) { return y == u || y == v; }), nx.end());
       nx.push_back(w);
     }
-    // Triangles of w: those of u and v, renamed, that still span three nodes. One that held
-    // both u and v degenerates, so none is kept twice.
+    // Triangles of w: those of u and v, with v's slot renamed to w's (u's), that still span
+    // three nodes. One that held both u and v degenerates, so none is kept twice.
+    const int v_slot = slot_[v];
     std::vector<int>& tw = incident_triangles_[slot];
-    std::vector<int>& tv = incident_triangles_[slot_[v]];
+    std::vector<int>& tv = incident_triangles_[v_slot];
     tw.insert(tw.end(), tv.begin(), tv.end());
     std::vector<int>().swap(tv);
     tw.erase(std::remove_if(tw.begin(), tw.end(), [&](int t) {
-               std::array<int, 3>& corner = corner_nodes_[t];
-               for (int& node : corner)
-                 if (node == u || node == v) node = w;
+               std::array<int, 3>& corner = corner_slots_[t];
+               for (int& corner_slot : corner)
+                 if (corner_slot == v_slot) corner_slot = slot;
                return corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2];
              }), tw.end());
     return w;
@@ -386,15 +457,15 @@ class Decimator {
   std::vector<Eigen::Vector3d> slot_centre_;  // by slot: the alive nodes', beside their quadrics
   std::vector<double> radius_;
   std::vector<char> merged_;  // per node: 1 once merged into another (record.children says which)
-  std::vector<unsigned> stamp_;   // per node: the stamp of its current queue entry
   std::vector<PairMemory> memory_;  // by slot (a merged node's is never read again)
   std::vector<std::vector<int>> neighbours_;  // by slot, sorted
   std::vector<int> merge_buffer_;
   const LeafKernels& kernels_ = leaf_kernels();
   std::vector<std::vector<int>> incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
-  // Per mesh triangle: the nodes its corners belong to now (kept while it spans three nodes).
-  std::vector<std::array<int, 3>> corner_nodes_;
-  CandidateQueue queue_;
+  // Per mesh triangle: the slots of the nodes its corners belong to now (kept while it spans
+  // three nodes; alive nodes have distinct slots).
+  std::vector<std::array<int, 3>> corner_slots_;
+  PairQueue queue_;
 };
 
 void Decimator::connect_nearby_vertices(double radius) {
