@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -152,6 +153,11 @@ class Decimator {
     // just read.
     quadric_ = vertex_quadrics(mesh, adjacency, importance, options.point_pull);
     width_ = vertex_widths(mesh, adjacency);
+    slot_width_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const WidthIntervals& w = width_[i];
+      slot_width_[i] = kernels_.merged_width(w.low.data(), w.high.data(), w.low.data(), w.high.data());
+    }
     slot_.resize(max_nodes);
     for (int i = 0; i < n; ++i) slot_[i] = i;
     centre_.resize(max_nodes);
@@ -246,10 +252,15 @@ class Decimator {
 
   SphereFit fit_pair(int u, int v) const {
     const int a = slot_[u], b = slot_[v];
+    const SphereQuadric quadric = quadric_[a] + quadric_[b];
+    // The merged intervals hold both nodes', so the pair's width is at least the larger of
+    // theirs; most fits do not reach that, and need not read the intervals at all.
+    const double floor = kRadiusBoundFactor * std::max(slot_width_[a], slot_width_[b]);
+    if (const std::optional<SphereFit> fit = fit_sphere_if_bound_slack(quadric, floor, slot_centre_[a], slot_centre_[b]))
+      return *fit;
     const double width = kernels_.merged_width(width_[a].low.data(), width_[a].high.data(),
                                                width_[b].low.data(), width_[b].high.data());
-    return fit_sphere(quadric_[a] + quadric_[b], kRadiusBoundFactor * width, slot_centre_[a],
-                      slot_centre_[b]);
+    return fit_sphere(quadric, kRadiusBoundFactor * width, slot_centre_[a], slot_centre_[b]);
   }
 
   std::vector<int>& neighbours_of(int node) { return neighbours_[slot_[node]]; }
@@ -266,7 +277,6 @@ class Decimator {
     for (const int v : neighbours_of(u)) {
       const int b = slot_[v];
       prefetch_object(quadric_[b]);
-      prefetch_object(width_[b]);
       prefetch_object(slot_centre_[b]);
       prefetch_object(memory_[b]);
     }
@@ -397,7 +407,8 @@ class Decimator {
     const int w = node_count_++;
     const int slot = slot_[w] = slot_[u];
     quadric_[slot] += quadric_[slot_[v]];
-    width_[slot].merge(width_[slot_[v]]);
+    slot_width_[slot] = kernels_.merge_intervals(width_[slot].low.data(), width_[slot].high.data(),
+                                                 width_[slot_[v]].low.data(), width_[slot_[v]].high.data());
     centre_[w] = slot_centre_[slot] = fit.sphere.head<3>();
     radius_[w] = fit.sphere[3];
     merged_[u] = merged_[v] = 1;
@@ -453,6 +464,7 @@ class Decimator {
   std::vector<int> slot_;  // per node: where its quadric and intervals are
   std::vector<SphereQuadric> quadric_;
   std::vector<WidthIntervals> width_;
+  std::vector<double> slot_width_;  // by slot: the width of width_'s intervals
   std::vector<Eigen::Vector3d> centre_;       // per node (the output)
   std::vector<Eigen::Vector3d> slot_centre_;  // by slot: the alive nodes', beside their quadrics
   std::vector<double> radius_;

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <optional>
 #include <random>
 
 #include "spheremesh/sphere_fit.h"
@@ -106,4 +108,49 @@ TEST(SphereFit, CostsAreNeverNegativeOrNaN) {
     ASSERT_GE(fit.cost, 0.0);
     ASSERT_TRUE(fit.sphere.allFinite());
   }
+}
+
+// The decimation's shortcut: an answer given for a floor of the bound is fit_sphere's for every
+// bound above it, bit for bit; a fit the bound would cut (a sphere of radius 1 under a floor of
+// 0.4) or a singular quadric (a flat region) gets no answer.
+TEST(SphereFit, SlackBoundAnswerHoldsForEveryLargerBound) {
+  const SphereQuadric round = sampled_sphere_quadric(Eigen::Vector3d(0.2, 0.1, -0.3), 1.0, 300);
+  const Eigen::Vector3d u(0, 0, 0), v(0.5, 0, 0);
+  ASSERT_TRUE(fit_sphere_if_bound_slack(round, 1.5, u, v).has_value());
+  EXPECT_NEAR(fit_sphere_if_bound_slack(round, 1.5, u, v)->sphere[3], 1.0, 1e-9);
+  EXPECT_FALSE(fit_sphere_if_bound_slack(round, 0.4, u, v).has_value());
+  const SphereQuadric flat = SphereQuadric::from_plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0);
+  EXPECT_FALSE(fit_sphere_if_bound_slack(flat, 1.0, u, v).has_value());
+
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  int answered = 0, inward = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    // Planes around a point, facing out or (every third trial) in, so the free radius is
+    // positive or negative; floors from far below to far above it.
+    SphereQuadric q;
+    const Eigen::Vector3d centre(uniform(random), uniform(random), uniform(random));
+    const double radius = 0.5 + 0.5 * std::abs(uniform(random));
+    for (int p = 0; p < 8; ++p) {
+      const Eigen::Vector3d n = Eigen::Vector3d(uniform(random), uniform(random), uniform(random)).normalized();
+      q += SphereQuadric::from_plane(centre + radius * n, trial % 3 == 0 ? Eigen::Vector3d(-n) : n,
+                                     std::abs(uniform(random)) + 0.1);
+    }
+    const Eigen::Vector3d a = centre + 0.3 * Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
+    const Eigen::Vector3d b = centre + 0.3 * Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
+    const double floor = 2.0 * radius * std::abs(uniform(random));
+    const std::optional<SphereFit> shortcut = fit_sphere_if_bound_slack(q, floor, a, b);
+    if (!shortcut) continue;
+    ++answered;
+    if (shortcut->sphere[3] == 0.0) ++inward;
+    for (const double bound : {floor, 1.5 * floor + 1e-3, 10.0 * floor + 1.0}) {
+      const SphereFit exact = fit_sphere(q, bound, a, b);
+      ASSERT_EQ(std::memcmp(exact.sphere.data(), shortcut->sphere.data(), sizeof(double) * 4), 0)
+          << "trial " << trial << " bound " << bound;
+      ASSERT_EQ(std::memcmp(&exact.cost, &shortcut->cost, sizeof(double)), 0) << "trial " << trial;
+    }
+  }
+  // Both kinds of answer occur: free radii within the floor and radii clamped to 0.
+  EXPECT_GT(answered - inward, 200);
+  EXPECT_GT(inward, 200);
 }
