@@ -40,6 +40,24 @@ class PairQueue {
   explicit PairQueue(int nodes) : position_(nodes, -1) { heap_.reserve(nodes / 2 + 1); }
   bool empty() const { return heap_.empty(); }
   const Entry& top() const { return heap_.front(); }
+  // The entry that will be on top once the top's pair has been merged, if no entry made by the
+  // merge is cheaper (the top's partner's entry, usually the same pair, goes too), or null.
+  const Entry* next_after_top() const {
+    const int size = static_cast<int>(heap_.size());
+    const int partner = heap_.front().partner;
+    int best = -1;
+    auto consider = [&](int i) {
+      if (i < size && heap_[i].node != partner && (best < 0 || before(heap_[i], heap_[best]))) best = i;
+    };
+    int second = -1;
+    for (int c = 1; c < std::min(5, size); ++c)
+      if (second < 0 || before(heap_[c], heap_[second])) second = c;
+    if (second < 0) return nullptr;
+    for (int c = 1; c < 5; ++c) consider(c);
+    if (heap_[second].node == partner)
+      for (int c = 4 * second + 1; c < 4 * second + 5; ++c) consider(c);
+    return best < 0 ? nullptr : &heap_[best];
+  }
   // The partner of node's entry, or -1 if it has none.
   int partner_of(int node) const { return position_[node] < 0 ? -1 : heap_[position_[node]].partner; }
 
@@ -229,6 +247,11 @@ class Decimator {
         continue;
       }
       const PairQueue::Entry top = queue_.top();
+      // The next collapse is nearly always the next entry's (99.5% on refined_elephant): its
+      // scattered data is asked for a level at a time while this one runs.
+      const PairQueue::Entry* next_entry = queue_.next_after_top();
+      const PairQueue::Entry next = next_entry ? *next_entry : top;
+      prefetch_pair(next.node, next.partner);
       const SphereFit fit = fit_pair(top.node, top.partner);
       if (!allow_flips && flips_a_triangle(top.node, top.partner, fit.sphere.head<3>())) {
         rejected_since_seed = true;
@@ -236,7 +259,9 @@ class Decimator {
         continue;
       }
       const int w = collapse(top.node, top.partner, fit, record);
+      prefetch_pair_lists(next.node, next.partner);
       scan_pairs(w, false, true);
+      prefetch_pair_neighbourhood(next.node, next.partner);
       const int done = leaf_count_ - alive_count_;
       if (progress && done % 1024 == 0 && !progress(std::min(1.0, double(done) / total_work))) {
         throw Cancelled();
@@ -363,6 +388,41 @@ class Decimator {
       return;
     }
     push_remembered_best(u);
+  }
+
+  // What scoring, testing and collapsing u and v reads first: each a load away from the slots.
+  void prefetch_pair(int u, int v) const {
+    for (const int slot : {slot_[u], slot_[v]}) {
+      prefetch_object(quadric_[slot]);
+      prefetch_object(width_[slot]);
+      prefetch(&slot_centre_[slot]);
+      prefetch(&slot_width_[slot]);
+      prefetch(&neighbours_[slot]);
+      prefetch(&incident_triangles_[slot]);
+    }
+  }
+
+  // The lists of u and v (their headers asked for by prefetch_pair).
+  void prefetch_pair_lists(int u, int v) const {
+    for (const int slot : {slot_[u], slot_[v]}) {
+      prefetch(neighbours_[slot].data());
+      prefetch(incident_triangles_[slot].data());
+    }
+  }
+
+  // What the lists of u and v point to (asked for by prefetch_pair_lists): their triangles'
+  // corners, and their neighbours' lists and the data scoring w's pairs reads.
+  void prefetch_pair_neighbourhood(int u, int v) const {
+    for (const int slot : {slot_[u], slot_[v]}) {
+      for (const int t : incident_triangles_[slot]) prefetch(&corner_slots_[t]);
+      for (const int x : neighbours_[slot]) {
+        const int b = slot_[x];
+        prefetch(&neighbours_[b]);
+        prefetch_object(quadric_[b]);
+        prefetch(&slot_centre_[b]);
+        prefetch(&slot_width_[b]);
+      }
+    }
   }
 
   // What the flip test of u and v reads: triangles, their corners, the corners' centres,
