@@ -123,7 +123,7 @@ class PairQueue {
 // A node's cheapest known pairs, sorted by cost: filled by its scans and by the scans of nodes
 // made next to it later. Pairs with merged partners are purged. Pairs that did not fit cost at
 // least `forgotten_floor`: a remembered pair cheaper than that is the node's best.
-struct PairMemory {
+struct alignas(64) PairMemory {
   static constexpr int kKept = 8;
   double cost[kKept];
   int partner[kKept];

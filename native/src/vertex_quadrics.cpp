@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "leaf_kernels.h"
@@ -131,7 +132,7 @@ void triangle_planes(const TriangleMesh& mesh, const Eigen::VectorXd& importance
 
 SphereQuadric vertex_quadric(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                              const std::vector<TrianglePlane>& planes, double point_pull, int i) {
-  static_assert(sizeof(SphereQuadric) == 15 * sizeof(double));
+  static_assert(offsetof(SphereQuadric, b) == 10 * sizeof(double) && offsetof(SphereQuadric, c) == 14 * sizeof(double));
   SphereQuadric q;
   leaf_kernels().cell_quadric(view_of(mesh, adjacency), &planes[0].normal[0], point_pull, i, q.a);
   return q;

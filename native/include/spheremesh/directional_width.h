@@ -17,7 +17,8 @@ const std::array<Eigen::Vector3d, kWidthDirectionCount>& width_directions();
 inline float lesser(float a, float b) { return a < b ? a : b; }
 inline float greater(float a, float b) { return a > b ? a : b; }
 
-struct WidthIntervals {
+// Whole cache lines (padded), as SphereQuadric.
+struct alignas(64) WidthIntervals {
   // float: the bound only needs a few digits, and halving the size helps the collapse loop.
   std::array<float, kWidthDirectionCount> low;
   std::array<float, kWidthDirectionCount> high;

@@ -7,7 +7,8 @@
 
 namespace spheremesh {
 
-struct SphereQuadric {
+// Two whole cache lines (15 doubles, padded): the decimation reads a scattered node's at a time.
+struct alignas(64) SphereQuadric {
   // Upper triangle of the symmetric A, row by row: a00 a01 a02 a03 a11 a12 a13 a22 a23 a33.
   double a[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
   double b[4] = {0, 0, 0, 0};
