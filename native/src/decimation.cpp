@@ -252,6 +252,7 @@ class Decimator {
       const PairQueue::Entry* next_entry = queue_.next_after_top();
       const PairQueue::Entry next = next_entry ? *next_entry : top;
       prefetch_pair(next.node, next.partner);
+      prefetch_neighbour_lists(top.node, top.partner);
       const SphereFit fit = fit_pair(top.node, top.partner);
       if (!allow_flips && flips_a_triangle(top.node, top.partner, fit.sphere.head<3>())) {
         rejected_since_seed = true;
@@ -423,6 +424,13 @@ class Decimator {
         prefetch(&slot_width_[b]);
       }
     }
+  }
+
+  // The lists of u's and v's neighbours, which the merge renames (their headers asked for by
+  // prefetch_pair_neighbourhood).
+  void prefetch_neighbour_lists(int u, int v) const {
+    for (const int slot : {slot_[u], slot_[v]})
+      for (const int x : neighbours_[slot]) prefetch(neighbours_[slot_[x]].data());
   }
 
   // What the flip test of u and v reads: triangles, their corners, the corners' centres,
