@@ -211,6 +211,10 @@ class Decimator {
       return;
     }
     std::vector<std::pair<int, int>> pairs;
+    size_t ends = 0;
+    for (int u = 0; u < node_count_; ++u)
+      if (!merged_[u]) ends += neighbours_of(u).size();
+    pairs.reserve(ends / 2);
     for (int u = 0; u < node_count_; ++u) {
       if (merged_[u]) continue;
       forget_pairs(u);
