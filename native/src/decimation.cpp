@@ -72,6 +72,17 @@ class PairQueue {
     else sift_down(i, entry);
   }
 
+  // `to` takes over from's entry (same cost and partner), as if from's were erased and to's
+  // set: one sift instead of two.
+  void hand_over(int from, int to) {
+    const int i = position_[from];
+    if (i < 0) return;
+    position_[from] = -1;
+    Entry entry = heap_[i];
+    entry.node = to;
+    sift_down(i, entry);
+  }
+
   void erase(int node) {
     const int i = position_[node];
     if (i < 0) return;
@@ -484,8 +495,8 @@ class Decimator {
     centre_[w] = slot_centre_[slot] = fit.sphere.head<3>();
     radius_[w] = fit.sphere[3];
     merged_[u] = merged_[v] = 1;
-    queue_.erase(u);
     queue_.erase(v);
+    queue_.hand_over(u, w);  // w's own entry is set by its scan, next
     --alive_count_;
     record.children.push_back({u, v});
     record.collapse_cost.push_back(fit.cost);
