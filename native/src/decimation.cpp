@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -293,15 +292,15 @@ class Decimator {
 
   SphereFit fit_pair(int u, int v) const {
     const int a = slot_[u], b = slot_[v];
-    const SphereQuadric quadric = quadric_[a] + quadric_[b];
     // The merged intervals hold both nodes', so the pair's width is at least the larger of
-    // theirs; most fits do not reach that, and need not read the intervals at all.
+    // theirs; most fits do not reach that, and need not merge the intervals at all.
     const double floor = kRadiusBoundFactor * std::max(slot_width_[a], slot_width_[b]);
-    if (const std::optional<SphereFit> fit = fit_sphere_if_bound_slack(quadric, floor, slot_centre_[a], slot_centre_[b]))
-      return *fit;
-    const double width = kernels_.merged_width(width_[a].low.data(), width_[a].high.data(),
-                                               width_[b].low.data(), width_[b].high.data());
-    return fit_sphere(quadric, kRadiusBoundFactor * width, slot_centre_[a], slot_centre_[b]);
+    const auto bound = [&] {
+      return kRadiusBoundFactor * kernels_.merged_width(width_[a].low.data(), width_[a].high.data(),
+                                                        width_[b].low.data(), width_[b].high.data());
+    };
+    return fit_sphere_with_bound_floor(quadric_[a] + quadric_[b], floor, bound, slot_centre_[a],
+                                       slot_centre_[b]);
   }
 
   std::vector<int>& neighbours_of(int node) { return neighbours_[slot_[node]]; }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "sphere_fit_conditioning.h"
 
@@ -130,35 +129,49 @@ SphereFit fit_on_segment(const SphereQuadric& quadric, double max_radius, const 
   return best;
 }
 
-// fit_sphere's cases for a well-conditioned A: the free optimum, or the optimum with r clamped to
-// the bound it violates, when plausible. With `bound_is_exact` false, max_radius is only a lower
-// bound of the true one, and a result that could depend on the difference (r clamped to
-// max_radius) is not given; a larger bound only widens the plausible reach, so the others hold.
-std::optional<SphereFit> fit_well_conditioned(const SphereQuadric& quadric, double max_radius,
-                                              const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-                                              bool bound_is_exact) {
-  max_radius = std::max(0.0, max_radius);
+}  // namespace
+
+SphereFit fit_sphere_with_bound_floor(const SphereQuadric& quadric, double max_radius_floor,
+                                      double (*max_radius_of)(const void*), const void* context,
+                                      const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  // max_radius is the floor until the answer could depend on more, then the true bound.
+  double max_radius = std::max(0.0, max_radius_floor);
+  bool bound_is_exact = max_radius_of == nullptr;
+  const auto make_exact = [&] {
+    if (bound_is_exact) return;
+    max_radius = std::max(0.0, max_radius_of(context));
+    bound_is_exact = true;
+  };
   double a[4][4];
   unpack(quadric, a);
+  Ldlt<4> f;
+  if (!factor(a, f)) {
+    make_exact();
+    return fit_on_segment(quadric, max_radius, u, v);
+  }
   const Eigen::Vector3d middle = 0.5 * (u + v);
-  const double reach = kFitMaxRelativeReach * ((v - u).norm() + max_radius) + 1e-300;
-  auto plausible = [&](const double* centre) {
-    return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).squaredNorm() <=
-           reach * reach;
+  const double span = (v - u).norm();
+  // A larger bound only widens the reach, so what is plausible under the floor stays so.
+  const auto plausible = [&](const double* centre) {
+    const double reach = kFitMaxRelativeReach * (span + max_radius) + 1e-300;
+    return (Eigen::Vector3d(centre[0], centre[1], centre[2]) - middle).squaredNorm() <= reach * reach;
+  };
+  const auto plausible_for_the_true_bound = [&](const double* centre) {
+    if (plausible(centre)) return true;
+    make_exact();
+    return plausible(centre);
   };
 
   double s[4];
-  Ldlt<4> f;
-  if (!factor(a, f)) return std::nullopt;
   solve<4>(f, quadric.b, s);
-  if (!plausible(s)) return std::nullopt;
+  if (!plausible_for_the_true_bound(s)) return fit_on_segment(quadric, max_radius, u, v);
+  if (s[3] > max_radius) make_exact();  // the floor would cut it: the true bound decides
   if (s[3] >= 0.0 && s[3] <= max_radius) {
     // At the free optimum A s = b, so the cost is c - 1/2 b.s.
     const double cost = quadric.c - 0.5 * (quadric.b[0] * s[0] + quadric.b[1] * s[1] +
                                            quadric.b[2] * s[2] + quadric.b[3] * s[3]);
-    return SphereFit{Eigen::Vector4d(s[0], s[1], s[2], s[3]), cost > 0.0 ? cost : 0.0};
+    return {Eigen::Vector4d(s[0], s[1], s[2], s[3]), cost > 0.0 ? cost : 0.0};
   }
-  if (s[3] > max_radius && !bound_is_exact) return std::nullopt;
   // Convexity: the constrained optimum lies on the violated bound; minimise q with r fixed.
   // The centre block is the leading 3 x 3 one: its factor is already there.
   const double bound = s[3] < 0.0 ? 0.0 : max_radius;
@@ -166,23 +179,13 @@ std::optional<SphereFit> fit_well_conditioned(const SphereQuadric& quadric, doub
                          quadric.b[2] - a[2][3] * bound};
   double q[3];
   solve<3>(f, rhs, q);
-  if (!plausible(q)) return std::nullopt;
+  if (!plausible_for_the_true_bound(q)) return fit_on_segment(quadric, max_radius, u, v);
   return evaluated(quadric, Eigen::Vector4d(q[0], q[1], q[2], bound));
 }
 
-}  // namespace
-
 SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eigen::Vector3d& u,
                      const Eigen::Vector3d& v) {
-  if (const std::optional<SphereFit> fit = fit_well_conditioned(quadric, max_radius, u, v, true)) return *fit;
-  return fit_on_segment(quadric, std::max(0.0, max_radius), u, v);
-}
-
-std::optional<SphereFit> fit_sphere_if_bound_slack(const SphereQuadric& quadric,
-                                                   double max_radius_floor,
-                                                   const Eigen::Vector3d& u,
-                                                   const Eigen::Vector3d& v) {
-  return fit_well_conditioned(quadric, max_radius_floor, u, v, false);
+  return fit_sphere_with_bound_floor(quadric, max_radius, nullptr, nullptr, u, v);
 }
 
 }  // namespace spheremesh

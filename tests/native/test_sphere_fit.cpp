@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <optional>
 #include <random>
 
 #include "spheremesh/sphere_fit.h"
@@ -110,24 +109,41 @@ TEST(SphereFit, CostsAreNeverNegativeOrNaN) {
   }
 }
 
-// The decimation's shortcut: an answer given for a floor of the bound is fit_sphere's for every
-// bound above it, bit for bit; a fit the bound would cut (a sphere of radius 1 under a floor of
-// 0.4) or a singular quadric (a flat region) gets no answer.
-TEST(SphereFit, SlackBoundAnswerHoldsForEveryLargerBound) {
+// The decimation's shortcut: with a floor of the bound, the answer is fit_sphere's for the true
+// bound, bit for bit, and the true bound is asked for only when the floor could cut the fit (a
+// sphere of radius 1 under a floor of 0.4) or cannot vouch for it (a flat region's singular
+// quadric, whose fallback reads the bound).
+TEST(SphereFit, BoundFloorGivesTheTrueBoundsFit) {
+  int asked = 0;
+  const auto fit_with = [&](const SphereQuadric& q, double floor, double bound, const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b) {
+    return fit_sphere_with_bound_floor(q, floor, [&] { ++asked; return bound; }, a, b);
+  };
+  const auto same = [](const SphereFit& x, const SphereFit& y) {
+    return std::memcmp(x.sphere.data(), y.sphere.data(), sizeof(double) * 4) == 0 &&
+           std::memcmp(&x.cost, &y.cost, sizeof(double)) == 0;
+  };
   const SphereQuadric round = sampled_sphere_quadric(Eigen::Vector3d(0.2, 0.1, -0.3), 1.0, 300);
   const Eigen::Vector3d u(0, 0, 0), v(0.5, 0, 0);
-  ASSERT_TRUE(fit_sphere_if_bound_slack(round, 1.5, u, v).has_value());
-  EXPECT_NEAR(fit_sphere_if_bound_slack(round, 1.5, u, v)->sphere[3], 1.0, 1e-9);
-  EXPECT_FALSE(fit_sphere_if_bound_slack(round, 0.4, u, v).has_value());
+  EXPECT_TRUE(same(fit_with(round, 1.5, 2.0, u, v), fit_sphere(round, 2.0, u, v)));
+  EXPECT_EQ(asked, 0);
+  EXPECT_NEAR(fit_with(round, 1.5, 2.0, u, v).sphere[3], 1.0, 1e-9);
+  asked = 0;
+  const SphereFit cut = fit_with(round, 0.4, 0.6, u, v);
+  EXPECT_EQ(asked, 1);
+  EXPECT_TRUE(same(cut, fit_sphere(round, 0.6, u, v)));
+  EXPECT_DOUBLE_EQ(cut.sphere[3], 0.6);
+  asked = 0;
   const SphereQuadric flat = SphereQuadric::from_plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0);
-  EXPECT_FALSE(fit_sphere_if_bound_slack(flat, 1.0, u, v).has_value());
+  EXPECT_TRUE(same(fit_with(flat, 0.0, 0.3, u, v), fit_sphere(flat, 0.3, u, v)));
+  EXPECT_EQ(asked, 1);
 
   std::mt19937 random(5);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  int answered = 0, inward = 0;
+  int without_bound = 0, clamped_to_zero = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     // Planes around a point, facing out or (every third trial) in, so the free radius is
-    // positive or negative; floors from far below to far above it.
+    // positive or negative; floors from far below to far above it, true bounds above those.
     SphereQuadric q;
     const Eigen::Vector3d centre(uniform(random), uniform(random), uniform(random));
     const double radius = 0.5 + 0.5 * std::abs(uniform(random));
@@ -139,18 +155,19 @@ TEST(SphereFit, SlackBoundAnswerHoldsForEveryLargerBound) {
     const Eigen::Vector3d a = centre + 0.3 * Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
     const Eigen::Vector3d b = centre + 0.3 * Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
     const double floor = 2.0 * radius * std::abs(uniform(random));
-    const std::optional<SphereFit> shortcut = fit_sphere_if_bound_slack(q, floor, a, b);
-    if (!shortcut) continue;
-    ++answered;
-    if (shortcut->sphere[3] == 0.0) ++inward;
     for (const double bound : {floor, 1.5 * floor + 1e-3, 10.0 * floor + 1.0}) {
-      const SphereFit exact = fit_sphere(q, bound, a, b);
-      ASSERT_EQ(std::memcmp(exact.sphere.data(), shortcut->sphere.data(), sizeof(double) * 4), 0)
-          << "trial " << trial << " bound " << bound;
-      ASSERT_EQ(std::memcmp(&exact.cost, &shortcut->cost, sizeof(double)), 0) << "trial " << trial;
+      asked = 0;
+      const SphereFit fit = fit_with(q, floor, bound, a, b);
+      ASSERT_TRUE(same(fit, fit_sphere(q, bound, a, b))) << "trial " << trial << " bound " << bound;
+      ASSERT_LE(asked, 1);
+      if (asked == 0 && bound == floor) {
+        ++without_bound;
+        if (fit.sphere[3] == 0.0) ++clamped_to_zero;
+      }
     }
   }
-  // Both kinds of answer occur: free radii within the floor and radii clamped to 0.
-  EXPECT_GT(answered - inward, 200);
-  EXPECT_GT(inward, 200);
+  // Both kinds of answer that need no bound occur: free radii within the floor and radii
+  // clamped to 0.
+  EXPECT_GT(without_bound - clamped_to_zero, 200);
+  EXPECT_GT(clamped_to_zero, 200);
 }

@@ -1,8 +1,6 @@
 #pragma once
 // Constrained minimisation of a sphere quadric (paper §2.2, §3.1): the sphere (q, r) with
 // q in R^3 and r in [0, max_radius] of least SQEM, with fallbacks for rank-deficient quadrics.
-#include <optional>
-
 #include <Eigen/Core>
 
 #include "spheremesh/sphere_quadric.h"
@@ -22,14 +20,22 @@ struct SphereFit {
 SphereFit fit_sphere(const SphereQuadric& quadric, double max_radius, const Eigen::Vector3d& u,
                      const Eigen::Vector3d& v);
 
-/// fit_sphere(quadric, max_radius, u, v), bit for bit, for every max_radius >= max_radius_floor
-/// when its answer is provably the same for all of them: A well conditioned and the optimum
-/// plausible with its radius in [0, max_radius_floor] or clamped to 0. Otherwise nothing, and
-/// only fit_sphere with the true bound can tell. (The decimation knows a floor of a pair's
-/// bound, the larger of its two nodes', long before it would know the bound itself.)
-std::optional<SphereFit> fit_sphere_if_bound_slack(const SphereQuadric& quadric,
-                                                   double max_radius_floor,
-                                                   const Eigen::Vector3d& u,
-                                                   const Eigen::Vector3d& v);
+/// fit_sphere(quadric, max_radius(), u, v), bit for bit, where max_radius() is asked for (once)
+/// only when the answer could depend on more than max_radius_floor, a floor of it: when the
+/// optimum's radius is above the floor, or the floor's reach makes a centre implausible, or A is
+/// ill-conditioned. (The decimation knows a floor of a pair's bound, 0.75 x the larger of its
+/// two nodes' widths, and the bound itself only by merging their 33 intervals.)
+SphereFit fit_sphere_with_bound_floor(const SphereQuadric& quadric, double max_radius_floor,
+                                      double (*max_radius)(const void* context), const void* context,
+                                      const Eigen::Vector3d& u, const Eigen::Vector3d& v);
+
+template <typename MaxRadius>
+SphereFit fit_sphere_with_bound_floor(const SphereQuadric& quadric, double max_radius_floor,
+                                      const MaxRadius& max_radius, const Eigen::Vector3d& u,
+                                      const Eigen::Vector3d& v) {
+  return fit_sphere_with_bound_floor(
+      quadric, max_radius_floor,
+      [](const void* context) { return (*static_cast<const MaxRadius*>(context))(); }, &max_radius, u, v);
+}
 
 }  // namespace spheremesh
