@@ -1,4 +1,5 @@
-// Prints, per mesh: triangles, initialisation ms, whole-hierarchy ms, peak heap memory, and,
+// Prints, per mesh: triangles, initialisation ms, whole-hierarchy ms (best of the runs, and the
+// first run alone), peak heap memory, and,
 // in the same process on the same mesh, meshoptimizer's meshopt_simplify to 100 triangles
 // with the ratio between the two (issue 2's speed goal: ratio <= 4 on refined_elephant.off).
 //
@@ -87,6 +88,13 @@ double best_of(int repeat, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Freed memory stays in the process, so that every run after the first reuses its pages
+  // whatever the allocation pattern (glibc otherwise returns the heap's top to the system when
+  // enough of it is free at once, and which runs then fault their pages in again depends on
+  // fragmentation). Best-of-N figures are then the work itself, for both libraries; the
+  // first run, with its first-touch faults, is printed too.
+  mallopt(M_TRIM_THRESHOLD, -1);
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
   std::string dir = std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/spheremesh/meshes";
   int repeat = 3;
   for (int i = 1; i < argc; ++i) {
@@ -96,8 +104,8 @@ int main(int argc, char** argv) {
   }
   const char* names[] = {"refined_elephant.off", "bunny00.off", "camel.off", "fandisk.off",
                          "cow.off", "elephant.off", "elk.off", "hand.off"};
-  std::printf("%-22s %9s %9s %12s %11s %10s %12s %8s\n", "mesh", "triangles", "init_ms",
-              "hierarchy_ms", "peak_MiB", "B/triangle", "meshopt_ms", "ratio");
+  std::printf("%-22s %9s %9s %12s %9s %11s %10s %12s %8s\n", "mesh", "triangles", "init_ms",
+              "hierarchy_ms", "first_ms", "peak_MiB", "B/triangle", "meshopt_ms", "ratio");
   for (const char* name : names) {
     const std::string path = dir + "/" + name;
     if (!std::filesystem::exists(path)) {
@@ -120,22 +128,24 @@ int main(int argc, char** argv) {
     std::vector<unsigned int> simplified(indices.size());
     // The two alternate, run by run, so that a change in this VM's speed meets both alike.
     size_t peak_bytes = 0;
-    double hierarchy_ms = 1e300, meshopt_ms = 1e300;
+    double hierarchy_ms = 1e300, meshopt_ms = 1e300, first_ms = 0.0;
     for (int run = 0; run < repeat; ++run) {
-      hierarchy_ms = std::min(hierarchy_ms, ms_of([&] {
+      const double run_ms = ms_of([&] {
         const size_t base = heap_in_use.load();
         heap_peak = base;
         const spheremesh::CollapseHierarchy h = spheremesh::build_hierarchy(mesh, options);
         peak_bytes = heap_peak.load() - base;
-      }));
+      });
+      if (run == 0) first_ms = run_ms;
+      hierarchy_ms = std::min(hierarchy_ms, run_ms);
       meshopt_ms = std::min(meshopt_ms, ms_of([&] {
         meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
                          mesh.vertices.rows(), 3 * sizeof(float), 300, 1.0f, 0, nullptr);
       }));
     }
     const double triangles = static_cast<double>(mesh.triangles.rows());
-    std::printf("%-22s %9lld %9.1f %12.1f %11.1f %10.0f %12.1f %8.2f\n", name,
-                static_cast<long long>(mesh.triangles.rows()), init_ms, hierarchy_ms,
+    std::printf("%-22s %9lld %9.1f %12.1f %9.1f %11.1f %10.0f %12.1f %8.2f\n", name,
+                static_cast<long long>(mesh.triangles.rows()), init_ms, hierarchy_ms, first_ms,
                 peak_bytes / 1048576.0, peak_bytes / triangles, meshopt_ms, hierarchy_ms / meshopt_ms);
   }
   return 0;
