@@ -157,6 +157,78 @@ void prefetch_object(const T& object) {
   for (size_t offset = 0; offset < sizeof(T); offset += 64) prefetch(bytes + offset);
 }
 
+// Lists of ints by slot, each in its own block of one shared pool, with the blocks' begin, size
+// and capacity in a flat array: no allocation per list, and a list's header is one load from its
+// slot. A list that outgrows its block moves to a new one at the pool's end (the old block is
+// left unused), so a pointer into the pool lasts only until the next append or replace.
+class SlotLists {
+ public:
+  struct View {
+    const int* first;
+    const int* last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+    int size() const { return static_cast<int>(last - first); }
+  };
+
+  // Slot i's list is values[offsets[i], offsets[i + 1]), in a block with room for `slack` more.
+  void assign(const std::vector<int>& offsets, const std::vector<int>& values, int slack) {
+    const int slots = static_cast<int>(offsets.size()) - 1;
+    block_.resize(slots);
+    pool_.clear();
+    pool_.reserve(values.size() + size_t(slots) * slack + values.size() / 2);
+    for (int i = 0; i < slots; ++i) {
+      const int size = offsets[i + 1] - offsets[i];
+      block_[i] = {static_cast<int>(pool_.size()), size, size + slack};
+      pool_.insert(pool_.end(), values.begin() + offsets[i], values.begin() + offsets[i + 1]);
+      pool_.resize(pool_.size() + slack);
+    }
+  }
+
+  View operator[](int slot) const {
+    const int* first = pool_.data() + block_[slot].begin;
+    return {first, first + block_[slot].size};
+  }
+  const void* header(int slot) const { return &block_[slot]; }
+
+  // Makes `values` (not in the pool) slot's list.
+  void replace(int slot, const std::vector<int>& values) {
+    Block& block = block_[slot];
+    const int count = static_cast<int>(values.size());
+    if (count > block.capacity) move_to_new_block(block, count);
+    std::copy(values.begin(), values.end(), pool_.begin() + block.begin);
+    block.size = count;
+  }
+
+  void clear(int slot) { block_[slot].size = 0; }
+
+  // Drops the entries for which `drop` holds, keeping the order, then appends `value`.
+  template <typename Drop>
+  void drop_and_append(int slot, Drop drop, int value) {
+    Block& block = block_[slot];
+    int* first = pool_.data() + block.begin;
+    block.size = static_cast<int>(std::remove_if(first, first + block.size, drop) - first);
+    if (block.size == block.capacity) move_to_new_block(block, block.size + 1);
+    pool_[block.begin + block.size++] = value;
+  }
+
+ private:
+  struct Block {
+    int begin, size, capacity;
+  };
+  void move_to_new_block(Block& block, int needed) {
+    const int begin = static_cast<int>(pool_.size());
+    const int capacity = needed + needed / 2;
+    pool_.resize(pool_.size() + capacity);
+    std::copy(pool_.begin() + block.begin, pool_.begin() + block.begin + block.size, pool_.begin() + begin);
+    block.begin = begin;
+    block.capacity = capacity;
+  }
+
+  std::vector<Block> block_;
+  std::vector<int> pool_;
+};
+
 Normalization normalization_of(const Vertices& vertices) {
   Normalization n;
   const Eigen::Vector3d low = vertices.colwise().minCoeff().transpose();
@@ -194,17 +266,13 @@ class Decimator {
     slot_centre_.assign(centre_.begin(), centre_.begin() + n);
     merged_.assign(max_nodes, 0);
     memory_.resize(n);
-    neighbours_.resize(n);
-    incident_triangles_.resize(n);
     corner_slots_.resize(mesh.triangles.rows());
     for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
       for (int k = 0; k < 3; ++k) corner_slots_[t][k] = mesh.triangles(t, k);
-    for (int i = 0; i < n; ++i) {
-      neighbours_[i].assign(adjacency.neighbours.begin() + adjacency.neighbour_offsets[i],
-                            adjacency.neighbours.begin() + adjacency.neighbour_offsets[i + 1]);
-      incident_triangles_[i].assign(adjacency.vertex_triangles.begin() + adjacency.triangle_offsets[i],
-                                    adjacency.vertex_triangles.begin() + adjacency.triangle_offsets[i + 1]);
-    }
+    // A merged node's lists are at most its children's together; room for a few more lets most
+    // of them stay in the first child's block.
+    neighbours_.assign(adjacency.neighbour_offsets, adjacency.neighbours, kListSlack);
+    incident_triangles_.assign(adjacency.triangle_offsets, adjacency.vertex_triangles, kListSlack);
     alive_count_ = n;
     node_count_ = n;
   }
@@ -285,11 +353,6 @@ class Decimator {
   }
 
  private:
-  static void sort_unique(std::vector<int>& list) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-
   SphereFit fit_pair(int u, int v) const {
     const int a = slot_[u], b = slot_[v];
     // The merged intervals hold both nodes', so the pair's width is at least the larger of
@@ -303,7 +366,7 @@ class Decimator {
                                        slot_centre_[b]);
   }
 
-  std::vector<int>& neighbours_of(int node) { return neighbours_[slot_[node]]; }
+  SlotLists::View neighbours_of(int node) const { return neighbours_[slot_[node]]; }
   PairMemory& memory_of(int node) { return memory_[slot_[node]]; }
   const PairMemory& memory_of(int node) const { return memory_[slot_[node]]; }
 
@@ -412,16 +475,16 @@ class Decimator {
       prefetch_object(width_[slot]);
       prefetch(&slot_centre_[slot]);
       prefetch(&slot_width_[slot]);
-      prefetch(&neighbours_[slot]);
-      prefetch(&incident_triangles_[slot]);
+      prefetch(neighbours_.header(slot));
+      prefetch(incident_triangles_.header(slot));
     }
   }
 
   // The lists of u and v (their headers asked for by prefetch_pair).
   void prefetch_pair_lists(int u, int v) const {
     for (const int slot : {slot_[u], slot_[v]}) {
-      prefetch(neighbours_[slot].data());
-      prefetch(incident_triangles_[slot].data());
+      prefetch(neighbours_[slot].begin());
+      prefetch(incident_triangles_[slot].begin());
     }
   }
 
@@ -432,7 +495,7 @@ class Decimator {
       for (const int t : incident_triangles_[slot]) prefetch(&corner_slots_[t]);
       for (const int x : neighbours_[slot]) {
         const int b = slot_[x];
-        prefetch(&neighbours_[b]);
+        prefetch(neighbours_.header(b));
         prefetch_object(quadric_[b]);
         prefetch(&slot_centre_[b]);
         prefetch(&slot_width_[b]);
@@ -444,7 +507,7 @@ class Decimator {
   // prefetch_pair_neighbourhood).
   void prefetch_neighbour_lists(int u, int v) const {
     for (const int slot : {slot_[u], slot_[v]})
-      for (const int x : neighbours_[slot]) prefetch(neighbours_[slot_[x]].data());
+      for (const int x : neighbours_[slot]) prefetch(neighbours_[slot_[x]].begin());
   }
 
   // What the flip test of u and v reads: triangles, their corners, the corners' centres,
@@ -501,38 +564,34 @@ class Decimator {
     record.collapse_cost.push_back(fit.cost);
 
     // Neighbours of w: those of u and v, renamed in each neighbour's own list. Lists stay
-    // sorted (w is the largest id yet), so w's is a merge, into u's slot (w's now); the buffer
-    // keeps u's old storage.
-    std::vector<int>& nw = neighbours_[slot];
-    std::vector<int>& nv = neighbours_[slot_[v]];
+    // sorted (w is the largest id yet), so w's is a merge, into u's slot (w's now).
+    const int v_slot = slot_[v];
+    const SlotLists::View nu = neighbours_[slot], nv = neighbours_[v_slot];
     merge_buffer_.clear();
-    std::set_union(nw.begin(), nw.end(), nv.begin(), nv.end(), std::back_inserter(merge_buffer_));
+    std::set_union(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(merge_buffer_));
     merge_buffer_.erase(std::remove_if(merge_buffer_.begin(), merge_buffer_.end(),
                                        [&](int x) { return x == u || x == v; }),
                         merge_buffer_.end());
-    nw.swap(merge_buffer_);
-    std::vector<int>().swap(nv);
+    neighbours_.replace(slot, merge_buffer_);
+    neighbours_.clear(v_slot);
     // Each list's header, then its entries, for all of them before any is read.
-    for (const int x : nw) prefetch(&neighbours_of(x));
-    for (const int x : nw) prefetch(neighbours_of(x).data());
-    for (const int x : nw) {
-      std::vector<int>& nx = neighbours_of(x);
-      nx.erase(std::remove_if(nx.begin(), nx.end(), [&](int y) { return y == u || y == v; }), nx.end());
-      nx.push_back(w);
-    }
+    for (const int x : merge_buffer_) prefetch(neighbours_.header(slot_[x]));
+    for (const int x : merge_buffer_) prefetch(neighbours_of(x).begin());
+    for (const int x : merge_buffer_)
+      neighbours_.drop_and_append(slot_[x], [&](int y) { return y == u || y == v; }, w);
     // Triangles of w: those of u and v, with v's slot renamed to w's (u's), that still span
     // three nodes. One that held both u and v degenerates, so none is kept twice.
-    const int v_slot = slot_[v];
-    std::vector<int>& tw = incident_triangles_[slot];
-    std::vector<int>& tv = incident_triangles_[v_slot];
-    tw.insert(tw.end(), tv.begin(), tv.end());
-    std::vector<int>().swap(tv);
-    tw.erase(std::remove_if(tw.begin(), tw.end(), [&](int t) {
-               std::array<int, 3>& corner = corner_slots_[t];
-               for (int& corner_slot : corner)
-                 if (corner_slot == v_slot) corner_slot = slot;
-               return corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2];
-             }), tw.end());
+    merge_buffer_.clear();
+    for (const int node_slot : {slot, v_slot}) {
+      for (const int t : incident_triangles_[node_slot]) {
+        std::array<int, 3>& corner = corner_slots_[t];
+        for (int& corner_slot : corner)
+          if (corner_slot == v_slot) corner_slot = slot;
+        if (corner[0] != corner[1] && corner[1] != corner[2] && corner[0] != corner[2]) merge_buffer_.push_back(t);
+      }
+    }
+    incident_triangles_.replace(slot, merge_buffer_);
+    incident_triangles_.clear(v_slot);
     return w;
   }
 
@@ -552,10 +611,11 @@ class Decimator {
   std::vector<double> radius_;
   std::vector<char> merged_;  // per node: 1 once merged into another (record.children says which)
   std::vector<PairMemory> memory_;  // by slot (a merged node's is never read again)
-  std::vector<std::vector<int>> neighbours_;  // by slot, sorted
+  static constexpr int kListSlack = 4;
+  SlotLists neighbours_;  // by slot, sorted
   std::vector<int> merge_buffer_;
   const LeafKernels& kernels_ = leaf_kernels();
-  std::vector<std::vector<int>> incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
+  SlotLists incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
   // Per mesh triangle: the slots of the nodes its corners belong to now (kept while it spans
   // three nodes; alive nodes have distinct slots).
   std::vector<std::array<int, 3>> corner_slots_;
@@ -603,12 +663,21 @@ void Decimator::connect_nearby_vertices(double radius) {
           }
         }
   }
+  std::vector<std::vector<int>> lists(n);
+  for (int u = 0; u < n; ++u) lists[u].assign(neighbours_[u].begin(), neighbours_[u].end());
   for (const auto& [u, v] : pairs) {
-    neighbours_[u].push_back(v);
-    neighbours_[v].push_back(u);
+    lists[u].push_back(v);
+    lists[v].push_back(u);
   }
-  // Hash collisions can list a pair twice.
-  for (auto& list : neighbours_) sort_unique(list);
+  std::vector<int> offsets(1, 0), values;
+  for (std::vector<int>& list : lists) {
+    // Hash collisions can list a pair twice.
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    values.insert(values.end(), list.begin(), list.end());
+    offsets.push_back(static_cast<int>(values.size()));
+  }
+  neighbours_.assign(offsets, values, kListSlack);
 }
 
 }  // namespace
