@@ -613,7 +613,7 @@ class Decimator {
   std::vector<PairMemory> memory_;  // by slot (a merged node's is never read again)
   static constexpr int kListSlack = 4;
   SlotLists neighbours_;  // by slot, sorted
-  std::vector<int> merge_buffer_;
+  std::vector<int> merge_buffer_;  // a collapse's merged list, built outside the pools
   const LeafKernels& kernels_ = leaf_kernels();
   SlotLists incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
   // Per mesh triangle: the slots of the nodes its corners belong to now (kept while it spans
