@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -36,14 +37,19 @@ class PairQueue {
     int node, partner;
   };
 
-  explicit PairQueue(int nodes) : position_(nodes, -1) { heap_.reserve(nodes / 2 + 1); }
-  bool empty() const { return heap_.empty(); }
-  const Entry& top() const { return heap_.front(); }
+  // At most one entry per alive node, so nodes / 2 + 1 entries. Entry 0 sits 16 bytes before
+  // a cache line, so that the four children of every entry share one line.
+  explicit PairQueue(int nodes) : position_(nodes, -1), storage_(nodes / 2 + 1 + 4) {
+    heap_ = storage_.data();
+    while (reinterpret_cast<std::uintptr_t>(heap_ + 1) % 64 != 0) ++heap_;
+  }
+  bool empty() const { return size_ == 0; }
+  const Entry& top() const { return heap_[0]; }
   // The entry that will be on top once the top's pair has been merged, if no entry made by the
   // merge is cheaper (the top's partner's entry, usually the same pair, goes too), or null.
   const Entry* next_after_top() const {
-    const int size = static_cast<int>(heap_.size());
-    const int partner = heap_.front().partner;
+    const int size = size_;
+    const int partner = heap_[0].partner;
     int best = -1;
     auto consider = [&](int i) {
       if (i < size && heap_[i].node != partner && (best < 0 || before(heap_[i], heap_[best]))) best = i;
@@ -64,8 +70,7 @@ class PairQueue {
     const Entry entry{cost, node, partner};
     int i = position_[node];
     if (i < 0) {
-      i = static_cast<int>(heap_.size());
-      heap_.push_back(entry);
+      i = size_++;
     }
     if (i > 0 && before(entry, heap_[(i - 1) / 4])) sift_up(i, entry);
     else sift_down(i, entry);
@@ -86,9 +91,8 @@ class PairQueue {
     const int i = position_[node];
     if (i < 0) return;
     position_[node] = -1;
-    const Entry last = heap_.back();
-    heap_.pop_back();
-    if (i == static_cast<int>(heap_.size())) return;
+    const Entry last = heap_[--size_];
+    if (i == size_) return;
     if (i > 0 && before(last, heap_[(i - 1) / 4])) sift_up(i, last);
     else sift_down(i, last);
   }
@@ -111,7 +115,7 @@ class PairQueue {
     place(i, entry);
   }
   void sift_down(int i, const Entry& entry) {
-    const int size = static_cast<int>(heap_.size());
+    const int size = size_;
     for (;;) {
       const int first = 4 * i + 1;
       if (first >= size) break;
@@ -126,8 +130,10 @@ class PairQueue {
     place(i, entry);
   }
 
-  std::vector<Entry> heap_;
   std::vector<int> position_;  // per node: its entry's index in heap_, or -1
+  std::vector<Entry> storage_;
+  Entry* heap_ = nullptr;  // in storage_
+  int size_ = 0;
 };
 
 // A node's cheapest known pairs, sorted by cost: filled by its scans and by the scans of nodes
