@@ -43,6 +43,8 @@ class PairQueue {
     heap_ = storage_.data();
     while (reinterpret_cast<std::uintptr_t>(heap_ + 1) % 64 != 0) ++heap_;
   }
+  PairQueue(const PairQueue&) = delete;  // heap_ points into storage_
+  PairQueue& operator=(const PairQueue&) = delete;
   bool empty() const { return size_ == 0; }
   const Entry& top() const { return heap_[0]; }
   // The entry that will be on top once the top's pair has been merged, if no entry made by the
@@ -68,16 +70,12 @@ class PairQueue {
 
   void set(int node, double cost, int partner) {
     const Entry entry{cost, node, partner};
-    int i = position_[node];
-    if (i < 0) {
-      i = size_++;
-    }
-    if (i > 0 && before(entry, heap_[(i - 1) / 4])) sift_up(i, entry);
-    else sift_down(i, entry);
+    const int i = position_[node] < 0 ? size_++ : position_[node];
+    restore(i, entry);
   }
 
   // `to` takes over from's entry (same cost and partner), as if from's were erased and to's
-  // set: one sift instead of two.
+  // set: one sift instead of two. Only down: to's id, the tie-breaker, is the larger.
   void hand_over(int from, int to) {
     const int i = position_[from];
     if (i < 0) return;
@@ -92,14 +90,17 @@ class PairQueue {
     if (i < 0) return;
     position_[node] = -1;
     const Entry last = heap_[--size_];
-    if (i == size_) return;
-    if (i > 0 && before(last, heap_[(i - 1) / 4])) sift_up(i, last);
-    else sift_down(i, last);
+    if (i != size_) restore(i, last);
   }
 
  private:
   static bool before(const Entry& a, const Entry& b) {
     return a.cost != b.cost ? a.cost < b.cost : a.node < b.node;
+  }
+  // Puts entry at i, then up or down to where the heap order wants it.
+  void restore(int i, const Entry& entry) {
+    if (i > 0 && before(entry, heap_[(i - 1) / 4])) sift_up(i, entry);
+    else sift_down(i, entry);
   }
   void place(int i, const Entry& entry) {
     heap_[i] = entry;
