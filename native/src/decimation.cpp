@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -32,9 +33,12 @@ namespace {
 // by node id, so that the order, and so the hierarchy, is deterministic.
 class PairQueue {
  public:
+  // Laid out so that its 16 bytes, read as one unsigned 128-bit integer, order entries by cost
+  // and then node: a cost >= 0 orders as its bits do, and the partner, below the node, never
+  // decides (a node has one entry).
   struct Entry {
+    int partner, node;
     double cost;
-    int node, partner;
   };
 
   // At most one entry per alive node, so nodes / 2 + 1 entries. Entry 0 sits 16 bytes before
@@ -69,7 +73,7 @@ class PairQueue {
   int partner_of(int node) const { return position_[node] < 0 ? -1 : heap_[position_[node]].partner; }
 
   void set(int node, double cost, int partner) {
-    const Entry entry{cost, node, partner};
+    const Entry entry{partner, node, cost + 0.0};  // + 0.0: -0.0 would order as the largest
     const int i = position_[node] < 0 ? size_++ : position_[node];
     restore(i, entry);
   }
@@ -94,9 +98,14 @@ class PairQueue {
   }
 
  private:
-  static bool before(const Entry& a, const Entry& b) {
-    return a.cost != b.cost ? a.cost < b.cost : a.node < b.node;
+  using Key = unsigned __int128;
+  static_assert(sizeof(Entry) == sizeof(Key), "an entry is read as one key");
+  static Key key(const Entry& entry) {
+    Key key;
+    std::memcpy(&key, &entry, sizeof key);
+    return key;
   }
+  static bool before(const Entry& a, const Entry& b) { return key(a) < key(b); }
   // Puts entry at i, then up or down to where the heap order wants it.
   void restore(int i, const Entry& entry) {
     if (i > 0 && before(entry, heap_[(i - 1) / 4])) sift_up(i, entry);
@@ -117,14 +126,21 @@ class PairQueue {
   }
   void sift_down(int i, const Entry& entry) {
     const int size = size_;
+    const Key entry_key = key(entry);
     for (;;) {
       const int first = 4 * i + 1;
       if (first >= size) break;
       int best = first;
+      Key best_key = key(heap_[first]);
       const int end = std::min(first + 4, size);
-      for (int c = first + 1; c < end; ++c)
-        if (before(heap_[c], heap_[best])) best = c;
-      if (!before(heap_[best], entry)) break;
+      for (int c = first + 1; c < end; ++c) {
+        const Key child = key(heap_[c]);
+        if (child < best_key) {
+          best_key = child;
+          best = c;
+        }
+      }
+      if (!(best_key < entry_key)) break;
       place(i, heap_[best]);
       i = best;
     }
