@@ -214,23 +214,29 @@ class SlotLists {
   }
   const void* header(int slot) const { return &block_[slot]; }
 
-  // Makes `values` (not in the pool) slot's list.
-  void replace(int slot, const std::vector<int>& values) {
+  // Makes values[0, count) (not in the pool) slot's list.
+  void replace(int slot, const int* values, int count) {
     Block& block = block_[slot];
-    const int count = static_cast<int>(values.size());
     if (count > block.capacity) move_to_new_block(block, count);
-    std::copy(values.begin(), values.end(), pool_.begin() + block.begin);
+    std::copy(values, values + count, pool_.begin() + block.begin);
     block.size = count;
   }
 
   void clear(int slot) { block_[slot].size = 0; }
 
-  // Drops the entries for which `drop` holds, keeping the order, then appends `value`.
+  // Drops the entries for which `drop` holds, keeping the order, then appends `value`. Every
+  // entry is written and the count advanced by whether it stays: which go is unpredictable.
   template <typename Drop>
   void drop_and_append(int slot, Drop drop, int value) {
     Block& block = block_[slot];
     int* first = pool_.data() + block.begin;
-    block.size = static_cast<int>(std::remove_if(first, first + block.size, drop) - first);
+    int kept = 0;
+    for (int i = 0; i < block.size; ++i) {
+      const int entry = first[i];
+      first[kept] = entry;
+      kept += !drop(entry);
+    }
+    block.size = kept;
     if (block.size == block.capacity) move_to_new_block(block, block.size + 1);
     pool_[block.begin + block.size++] = value;
   }
@@ -390,6 +396,36 @@ class Decimator {
   }
 
   SlotLists::View neighbours_of(int node) const { return neighbours_[slot_[node]]; }
+
+  // Room for `count` ints outside the pools, valid until the next call.
+  int* buffer_for(int count) {
+    if (merge_buffer_.size() < size_t(count)) merge_buffer_.resize(2 * size_t(count));
+    return merge_buffer_.data();
+  }
+
+  // The union of the sorted lists a and b, without the entries for which `drop` holds, into
+  // out; returns its size. The steps choose by arithmetic, not by branches: which list is ahead
+  // is unpredictable.
+  template <typename Drop>
+  static int merge_sorted(SlotLists::View a, SlotLists::View b, Drop drop, int* out) {
+    const int* i = a.begin();
+    const int* j = b.begin();
+    int count = 0;
+    while (i != a.end() && j != b.end()) {
+      const int x = *i, y = *j;
+      const int next = x < y ? x : y;
+      out[count] = next;
+      count += !drop(next);
+      i += x <= y;
+      j += y <= x;
+    }
+    const bool a_left = i != a.end();
+    for (const int* rest = a_left ? i : j; rest != (a_left ? a.end() : b.end()); ++rest) {
+      out[count] = *rest;
+      count += !drop(*rest);
+    }
+    return count;
+  }
   PairMemory& memory_of(int node) { return memory_[slot_[node]]; }
   const PairMemory& memory_of(int node) const { return memory_[slot_[node]]; }
 
@@ -443,9 +479,9 @@ class Decimator {
     PairMemory& memory = memory_of(u);
     int kept = 0;
     for (int i = 0; i < memory.count; ++i) {
-      if (merged_[memory.partner[i]]) continue;
       memory.cost[kept] = memory.cost[i];
-      memory.partner[kept++] = memory.partner[i];
+      memory.partner[kept] = memory.partner[i];
+      kept += !merged_[memory.partner[i]];
     }
     memory.count = kept;
   }
@@ -551,18 +587,18 @@ class Decimator {
     for (const int slot : {a, b}) {
       for (const int t : incident_triangles_[slot]) {
         const std::array<int, 3>& corner = corner_slots_[t];
-        if (corner[0] == corner[1] || corner[1] == corner[2] || corner[0] == corner[2]) continue;
-        int moving = -1, staying = 0;
-        for (int k = 0; k < 3; ++k) {
-          if (corner[k] == a || corner[k] == b) {
-            if (moving >= 0) staying = -1;  // holds both: it degenerates into an edge
-            moving = k;
-          }
-        }
-        if (staying < 0 || moving < 0) continue;
-        const Eigen::Vector3d& p = slot_centre_[corner[(moving + 1) % 3]];
-        const Eigen::Vector3d& q = slot_centre_[corner[(moving + 2) % 3]];
-        const Eigen::Vector3d& c = slot_centre_[corner[moving]];
+        // Which corner moves is found by arithmetic (its place is unpredictable). A triangle
+        // that has degenerated, or holds both and becomes an edge, has no orientation to keep.
+        const int moves[3] = {(corner[0] == a) | (corner[0] == b), (corner[1] == a) | (corner[1] == b),
+                              (corner[2] == a) | (corner[2] == b)};
+        if ((corner[0] == corner[1]) | (corner[1] == corner[2]) | (corner[0] == corner[2]) |
+            (moves[0] + moves[1] + moves[2] != 1))
+          continue;
+        const int moving = moves[1] + 2 * moves[2];
+        const int ring[5] = {corner[0], corner[1], corner[2], corner[0], corner[1]};
+        const Eigen::Vector3d& p = slot_centre_[ring[moving + 1]];
+        const Eigen::Vector3d& q = slot_centre_[ring[moving + 2]];
+        const Eigen::Vector3d& c = slot_centre_[ring[moving]];
         const Eigen::Vector3d before = (p - c).cross(q - c);
         const Eigen::Vector3d after = (p - centre).cross(q - centre);
         if (before.dot(after) < 0.0) return true;
@@ -589,31 +625,30 @@ class Decimator {
     // Neighbours of w: those of u and v, renamed in each neighbour's own list. Lists stay
     // sorted (w is the largest id yet), so w's is a merge, into u's slot (w's now).
     const int v_slot = slot_[v];
+    const auto is_u_or_v = [u, v](int x) { return (x == u) | (x == v); };
     const SlotLists::View nu = neighbours_[slot], nv = neighbours_[v_slot];
-    merge_buffer_.clear();
-    std::set_union(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(merge_buffer_));
-    merge_buffer_.erase(std::remove_if(merge_buffer_.begin(), merge_buffer_.end(),
-                                       [&](int x) { return x == u || x == v; }),
-                        merge_buffer_.end());
-    neighbours_.replace(slot, merge_buffer_);
+    int* merged = buffer_for(nu.size() + nv.size());
+    const int count = merge_sorted(nu, nv, is_u_or_v, merged);
+    neighbours_.replace(slot, merged, count);
     neighbours_.clear(v_slot);
     // Each list's header, then its entries, for all of them before any is read.
-    for (const int x : merge_buffer_) prefetch(neighbours_.header(slot_[x]));
-    for (const int x : merge_buffer_) prefetch(neighbours_of(x).begin());
-    for (const int x : merge_buffer_)
-      neighbours_.drop_and_append(slot_[x], [&](int y) { return y == u || y == v; }, w);
+    for (int i = 0; i < count; ++i) prefetch(neighbours_.header(slot_[merged[i]]));
+    for (int i = 0; i < count; ++i) prefetch(neighbours_of(merged[i]).begin());
+    for (int i = 0; i < count; ++i) neighbours_.drop_and_append(slot_[merged[i]], is_u_or_v, w);
     // Triangles of w: those of u and v, with v's slot renamed to w's (u's), that still span
     // three nodes. One that held both u and v degenerates, so none is kept twice.
-    merge_buffer_.clear();
-    for (const int node_slot : {slot, v_slot}) {
-      for (const int t : incident_triangles_[node_slot]) {
+    const SlotLists::View tu = incident_triangles_[slot], tv = incident_triangles_[v_slot];
+    int* triangles = buffer_for(tu.size() + tv.size());
+    int kept = 0;
+    for (const SlotLists::View list : {tu, tv}) {
+      for (const int t : list) {
         std::array<int, 3>& corner = corner_slots_[t];
-        for (int& corner_slot : corner)
-          if (corner_slot == v_slot) corner_slot = slot;
-        if (corner[0] != corner[1] && corner[1] != corner[2] && corner[0] != corner[2]) merge_buffer_.push_back(t);
+        for (int& corner_slot : corner) corner_slot = corner_slot == v_slot ? slot : corner_slot;
+        triangles[kept] = t;
+        kept += (corner[0] != corner[1]) & (corner[1] != corner[2]) & (corner[0] != corner[2]);
       }
     }
-    incident_triangles_.replace(slot, merge_buffer_);
+    incident_triangles_.replace(slot, triangles, kept);
     incident_triangles_.clear(v_slot);
     return w;
   }
@@ -636,7 +671,7 @@ class Decimator {
   std::vector<PairMemory> memory_;  // by slot (a merged node's is never read again)
   static constexpr int kListSlack = 4;
   SlotLists neighbours_;  // by slot, sorted
-  std::vector<int> merge_buffer_;  // a collapse's merged list, built outside the pools
+  std::vector<int> merge_buffer_;  // a collapse's merged lists, built outside the pools
   const LeafKernels& kernels_ = leaf_kernels();
   SlotLists incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
   // Per mesh triangle: the slots of the nodes its corners belong to now (kept while it spans
