@@ -8,6 +8,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "leaf_kernels.h"
@@ -584,25 +585,32 @@ class Decimator {
   bool flips_a_triangle(int u, int v, const Eigen::Vector3d& centre) {
     const int a = slot_[u], b = slot_[v];
     prefetch_flip_test(a, b);
-    for (const int slot : {a, b}) {
-      for (const int t : incident_triangles_[slot]) {
+    // First the triangles that keep an orientation, as (moving, next, previous) corner slots:
+    // not one that has degenerated, nor one that holds both and becomes an edge. Which they are
+    // is unpredictable, so they are gathered by arithmetic, and the tests that follow do not
+    // branch on it.
+    const SlotLists::View of_a = incident_triangles_[a], of_b = incident_triangles_[b];
+    if (flip_candidates_.size() < size_t(of_a.size() + of_b.size()))
+      flip_candidates_.resize(2 * size_t(of_a.size() + of_b.size()));
+    int count = 0;
+    for (const auto& [own, other, list] : {std::tuple(a, b, of_a), std::tuple(b, a, of_b)}) {
+      for (const int t : list) {
         const std::array<int, 3>& corner = corner_slots_[t];
-        // Which corner moves is found by arithmetic (its place is unpredictable). A triangle
-        // that has degenerated, or holds both and becomes an edge, has no orientation to keep.
-        const int moves[3] = {(corner[0] == a) | (corner[0] == b), (corner[1] == a) | (corner[1] == b),
-                              (corner[2] == a) | (corner[2] == b)};
-        if ((corner[0] == corner[1]) | (corner[1] == corner[2]) | (corner[0] == corner[2]) |
-            (moves[0] + moves[1] + moves[2] != 1))
-          continue;
-        const int moving = moves[1] + 2 * moves[2];
+        const int moving = (corner[1] == own) + 2 * (corner[2] == own);
         const int ring[5] = {corner[0], corner[1], corner[2], corner[0], corner[1]};
-        const Eigen::Vector3d& p = slot_centre_[ring[moving + 1]];
-        const Eigen::Vector3d& q = slot_centre_[ring[moving + 2]];
-        const Eigen::Vector3d& c = slot_centre_[ring[moving]];
-        const Eigen::Vector3d before = (p - c).cross(q - c);
-        const Eigen::Vector3d after = (p - centre).cross(q - centre);
-        if (before.dot(after) < 0.0) return true;
+        flip_candidates_[count] = {ring[moving], ring[moving + 1], ring[moving + 2]};
+        count += (corner[0] != corner[1]) & (corner[1] != corner[2]) & (corner[0] != corner[2]) &
+                 (corner[0] != other) & (corner[1] != other) & (corner[2] != other) & (ring[moving] == own);
       }
+    }
+    for (int i = 0; i < count; ++i) {
+      const std::array<int, 3>& corner = flip_candidates_[i];
+      const Eigen::Vector3d& c = slot_centre_[corner[0]];
+      const Eigen::Vector3d& p = slot_centre_[corner[1]];
+      const Eigen::Vector3d& q = slot_centre_[corner[2]];
+      const Eigen::Vector3d before = (p - c).cross(q - c);
+      const Eigen::Vector3d after = (p - centre).cross(q - centre);
+      if (before.dot(after) < 0.0) return true;
     }
     return false;
   }
@@ -672,6 +680,7 @@ class Decimator {
   static constexpr int kListSlack = 4;
   SlotLists neighbours_;  // by slot, sorted
   std::vector<int> merge_buffer_;  // a collapse's merged lists, built outside the pools
+  std::vector<std::array<int, 3>> flip_candidates_;  // the flip test's triangles
   const LeafKernels& kernels_ = leaf_kernels();
   SlotLists incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
   // Per mesh triangle: the slots of the nodes its corners belong to now (kept while it spans
