@@ -27,12 +27,7 @@ Eigen::VectorXd curvature_energy(const TriangleMesh& mesh, const MeshAdjacency& 
 #pragma omp parallel for schedule(dynamic, 1024)
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d laplacian = Eigen::Vector3d::Zero();  // cot-weighted edge sums
-    double area = 0.0;                                     // barycentric cell area
-    // The angles at i add up as the argument of the product of their (cos, sin) directions:
-    // one atan2 for the vertex rather than one per corner. Each angle is in (0, pi), so a
-    // step from the upper half-plane into the lower one has passed pi: a turn is counted.
-    double turned_x = 1.0, turned_y = 0.0;
-    int turns = 0;
+    double area = 0.0, angle_sum = 0.0;                    // barycentric cell area, angles at i
     for (int c = adjacency.triangle_offsets[i]; c < adjacency.triangle_offsets[i + 1]; ++c) {
       const int t = adjacency.vertex_corners[c] / 3, own = adjacency.vertex_corners[c] % 3;
       const Eigen::Vector3d x[3] = {corner(mesh, t, 0), corner(mesh, t, 1), corner(mesh, t, 2)};
@@ -41,12 +36,7 @@ Eigen::VectorXd curvature_energy(const TriangleMesh& mesh, const MeshAdjacency& 
       for (int k = 0; k < 3; ++k) {
         const Eigen::Vector3d e1 = x[(k + 1) % 3] - x[k], e2 = x[(k + 2) % 3] - x[k];
         if (k == own) {
-          const double x = e1.dot(e2), y = double_area;  // the angle is atan2(y, x)
-          const double next_x = turned_x * x - turned_y * y, next_y = turned_x * y + turned_y * x;
-          turns += (turned_y >= 0.0) & (next_y < 0.0);
-          const double scale = 1.0 / (std::abs(next_x) + std::abs(next_y));  // no under- or overflow
-          turned_x = next_x * scale;
-          turned_y = next_y * scale;
+          angle_sum += std::atan2(double_area, e1.dot(e2));
           area += double_area / 6.0;
           continue;
         }
@@ -60,7 +50,6 @@ Eigen::VectorXd curvature_energy(const TriangleMesh& mesh, const MeshAdjacency& 
     if (!(area > 0.0)) continue;
     // Laplace-Beltrami of the position is -2 H n: |.|^2 = 4 H^2.
     const double four_h2 = (laplacian / (2.0 * area)).squaredNorm();
-    const double angle_sum = std::atan2(turned_y + 0.0, turned_x) + 2.0 * M_PI * turns;  // + 0.0: not -pi
     const double full_turn = adjacency.on_boundary(i) ? M_PI : 2.0 * M_PI;
     const double gauss = (full_turn - angle_sum) / area;
     energy[i] = std::max(0.0, four_h2 - 2.0 * gauss);
