@@ -11,8 +11,6 @@
 #include <tuple>
 #include <vector>
 
-#include <omp.h>
-
 #include "leaf_kernels.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/mesh_adjacency.h"
@@ -166,8 +164,6 @@ struct alignas(64) PairMemory {
   int count;
   double forgotten_floor;
   bool flips_skipped;  // a scan left out pairs that flipped then: rescan before trusting it
-
-  PairMemory() {}  // uninitialised: a node's is set by forget_pairs before it is read
 };
 
 // Asks for the cache line at `address`. A loop of nothing but __builtin_prefetch calls has no
@@ -287,7 +283,6 @@ class Decimator {
     // just read.
     quadric_ = vertex_quadrics(mesh, adjacency, importance, options.point_pull);
     width_ = vertex_widths(mesh, adjacency);
-    omp_pause_resource_all(omp_pause_soft);
     slot_width_.resize(n);
     for (int i = 0; i < n; ++i) {
       const WidthIntervals& w = width_[i];
@@ -338,7 +333,6 @@ class Decimator {
     std::vector<double> cost(pairs.size());
 #pragma omp parallel for schedule(static)
     for (size_t p = 0; p < pairs.size(); ++p) cost[p] = fit_pair(pairs[p].first, pairs[p].second).cost;
-    omp_pause_resource_all(omp_pause_soft);
     for (size_t p = 0; p < pairs.size(); ++p) {
       remember_pair(pairs[p].first, cost[p], pairs[p].second);
       remember_pair(pairs[p].second, cost[p], pairs[p].first);

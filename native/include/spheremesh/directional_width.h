@@ -23,10 +23,6 @@ struct alignas(64) WidthIntervals {
   std::array<float, kWidthDirectionCount> low;
   std::array<float, kWidthDirectionCount> high;
 
-  /// Uninitialised (empty() is the empty set): a table of one per vertex is filled right after
-  /// it is made, and zeroing its 320 bytes a vertex first would be a pass of its own.
-  WidthIntervals() {}
-
   /// The empty interval set (width() of it is meaningless until something is included).
   static WidthIntervals empty();
   /// Extends every interval to cover the given projections (one per direction).
