@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <iterator>
 #include <limits>
 #include <string>
 #include <tuple>
@@ -258,6 +257,12 @@ class SlotLists {
   std::vector<Block> block_;
   std::vector<int> pool_;
 };
+
+// 1 when a triangle's corners are three distinct nodes' slots, else 0: an int, so that callers
+// can count and combine it without a branch.
+inline int spans_three_nodes(const std::array<int, 3>& corner) {
+  return (corner[0] != corner[1]) & (corner[1] != corner[2]) & (corner[0] != corner[2]);
+}
 
 Normalization normalization_of(const Vertices& vertices) {
   Normalization n;
@@ -599,8 +604,8 @@ class Decimator {
         const int moving = (corner[1] == own) + 2 * (corner[2] == own);
         const int ring[5] = {corner[0], corner[1], corner[2], corner[0], corner[1]};
         flip_candidates_[count] = {ring[moving], ring[moving + 1], ring[moving + 2]};
-        count += (corner[0] != corner[1]) & (corner[1] != corner[2]) & (corner[0] != corner[2]) &
-                 (corner[0] != other) & (corner[1] != other) & (corner[2] != other) & (ring[moving] == own);
+        count += spans_three_nodes(corner) & (corner[0] != other) & (corner[1] != other) &
+                 (corner[2] != other) & (ring[moving] == own);
       }
     }
     for (int i = 0; i < count; ++i) {
@@ -653,7 +658,7 @@ class Decimator {
         std::array<int, 3>& corner = corner_slots_[t];
         for (int& corner_slot : corner) corner_slot = corner_slot == v_slot ? slot : corner_slot;
         triangles[kept] = t;
-        kept += (corner[0] != corner[1]) & (corner[1] != corner[2]) & (corner[0] != corner[2]);
+        kept += spans_three_nodes(corner);
       }
     }
     incident_triangles_.replace(slot, triangles, kept);
