@@ -21,7 +21,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/leaf_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
                               "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma;-ffp-contract=off")
 endif()
-set_source_files_properties(src/leaf_kernels_baseline.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# -Wno-psabi: the fit lanes (32-byte vectors) pass between functions private to the file, where
+# the ABI note GCC gives for them without AVX does not matter.
+set_source_files_properties(src/leaf_kernels_baseline.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
 # CHOLMOD (SuiteSparse) for the skinning solver's sparse Cholesky; Debian ships no CMake config.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)

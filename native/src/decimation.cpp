@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "leaf_kernels.h"
@@ -69,8 +70,6 @@ class PairQueue {
       for (int c = 4 * second + 1; c < 4 * second + 5; ++c) consider(c);
     return best < 0 ? nullptr : &heap_[best];
   }
-  // The partner of node's entry, or -1 if it has none.
-  int partner_of(int node) const { return position_[node] < 0 ? -1 : heap_[position_[node]].partner; }
 
   void set(int node, double cost, int partner) {
     const Entry entry{partner, node, cost + 0.0};  // + 0.0: -0.0 would order as the largest
@@ -87,6 +86,18 @@ class PairQueue {
     Entry entry = heap_[i];
     entry.node = to;
     sift_down(i, entry);
+  }
+
+  // Makes `entries` (one per node) the queue's contents in linear time (Floyd's construction).
+  // The pops come in the same order as after setting them one by one: no two entries tie.
+  void assign(const std::vector<Entry>& entries) {
+    for (int i = 0; i < size_; ++i) position_[heap_[i].node] = -1;
+    size_ = static_cast<int>(entries.size());
+    for (int i = 0; i < size_; ++i) place(i, {entries[i].partner, entries[i].node, entries[i].cost + 0.0});
+    for (int i = (size_ - 2) / 4; i >= 0 && size_ > 1; --i) {
+      const Entry entry = heap_[i];
+      sift_down(i, entry);
+    }
   }
 
   void erase(int node) {
@@ -161,6 +172,7 @@ struct alignas(64) PairMemory {
   double cost[kKept];
   int partner[kKept];
   int count;
+  int queued_partner;  // the partner of the node's queue entry, or -1: beside the pairs, in cache
   double forgotten_floor;
   bool flips_skipped;  // a scan left out pairs that flipped then: rescan before trusting it
 };
@@ -198,13 +210,16 @@ class SlotLists {
   void assign(const std::vector<int>& offsets, const std::vector<int>& values, int slack) {
     const int slots = static_cast<int>(offsets.size()) - 1;
     block_.resize(slots);
+    const size_t used = values.size() + size_t(slots) * slack;
     pool_.clear();
-    pool_.reserve(values.size() + size_t(slots) * slack + values.size() / 2);
+    pool_.reserve(used + values.size() / 2);
+    pool_.resize(used);
+    int begin = 0;
     for (int i = 0; i < slots; ++i) {
       const int size = offsets[i + 1] - offsets[i];
-      block_[i] = {static_cast<int>(pool_.size()), size, size + slack};
-      pool_.insert(pool_.end(), values.begin() + offsets[i], values.begin() + offsets[i + 1]);
-      pool_.resize(pool_.size() + slack);
+      block_[i] = {begin, size, size + slack};
+      std::copy(values.begin() + offsets[i], values.begin() + offsets[i + 1], pool_.begin() + begin);
+      begin += size + slack;
     }
   }
 
@@ -335,15 +350,28 @@ class Decimator {
         if (v > u) pairs.emplace_back(u, v);
     }
     // Scoring is independent per pair (both cores); remembering is in order (deterministic).
-    std::vector<double> cost(pairs.size());
+    const int pair_count = static_cast<int>(pairs.size());
+    std::vector<double> cost(pair_count);
 #pragma omp parallel for schedule(static)
-    for (size_t p = 0; p < pairs.size(); ++p) cost[p] = fit_pair(pairs[p].first, pairs[p].second).cost;
+    for (int begin = 0; begin < pair_count; begin += 4) {
+      SphereFit fits[4];
+      const int count = std::min(4, pair_count - begin);
+      fit_pairs(count, [&](int k) { return pairs[begin + k]; }, fits);
+      for (int k = 0; k < count; ++k) cost[begin + k] = fits[k].cost;
+    }
     for (size_t p = 0; p < pairs.size(); ++p) {
       remember_pair(pairs[p].first, cost[p], pairs[p].second);
       remember_pair(pairs[p].second, cost[p], pairs[p].first);
     }
-    for (int u = 0; u < node_count_; ++u)
-      if (!merged_[u]) push_remembered_best(u);
+    std::vector<PairQueue::Entry> entries;
+    entries.reserve(alive_count_);
+    for (int u = 0; u < node_count_; ++u) {
+      if (merged_[u]) continue;
+      PairMemory& memory = memory_of(u);
+      memory.queued_partner = memory.count > 0 ? memory.partner[0] : -1;
+      if (memory.count > 0) entries.push_back({memory.partner[0], u, memory.cost[0]});
+    }
+    queue_.assign(entries);
   }
 
   // Collapses until `target` spheres remain or no pair is left, recording each collapse.
@@ -401,6 +429,37 @@ class Decimator {
                                        slot_centre_[b]);
   }
 
+  // fit_pair(pair(k)) for k in [0, count), into fits: four at a time through the lane kernel,
+  // and one by one for the lanes it leaves (about one in fifteen). Spare lanes repeat the last
+  // pair.
+  template <typename Pair>
+  void fit_pairs(int count, const Pair& pair, SphereFit* fits) const {
+    for (int begin = 0; begin < count; begin += 4) {
+      PairFitLanes lanes;
+      int first[4], second[4];
+      for (int lane = 0; lane < 4; ++lane) {
+        std::tie(first[lane], second[lane]) = pair(std::min(begin + lane, count - 1));
+        const int a = slot_[first[lane]], b = slot_[second[lane]];
+        lanes.first_quadric[lane] = quadric_[a].a;
+        lanes.second_quadric[lane] = quadric_[b].a;
+        lanes.first_centre[lane] = slot_centre_[a].data();
+        lanes.second_centre[lane] = slot_centre_[b].data();
+        lanes.radius_floor[lane] = kRadiusBoundFactor * std::max(slot_width_[a], slot_width_[b]);
+      }
+      double spheres[16], costs[4];
+      const int settled = kernels_.fit_pairs(lanes, spheres, costs);
+      for (int lane = 0; lane < 4 && begin + lane < count; ++lane) {
+        SphereFit& fit = fits[begin + lane];
+        if (settled >> lane & 1) {
+          fit.sphere = Eigen::Map<const Eigen::Vector4d>(spheres + 4 * lane);
+          fit.cost = costs[lane];
+        } else {
+          fit = fit_pair(first[lane], second[lane]);
+        }
+      }
+    }
+  }
+
   SlotLists::View neighbours_of(int node) const { return neighbours_[slot_[node]]; }
 
   // Room for `count` ints outside the pools, valid until the next call.
@@ -448,13 +507,20 @@ class Decimator {
       prefetch_object(slot_centre_[b]);
       prefetch_object(memory_[b]);
     }
-    for (const int v : neighbours_of(u)) {
-      const SphereFit fit = fit_pair(u, v);
+    // All the fits first (they read nothing the bookkeeping writes). A new node's scan can
+    // rescan a neighbour, which is not new: each kind has its own buffer.
+    const SlotLists::View neighbours = neighbours_of(u);
+    std::vector<SphereFit>& fits = scan_fits_[is_new];
+    if (fits.size() < size_t(neighbours.size())) fits.resize(2 * size_t(neighbours.size()));
+    fit_pairs(neighbours.size(), [&](int k) { return std::pair(u, neighbours.begin()[k]); }, fits.data());
+    for (int k = 0; k < neighbours.size(); ++k) {
+      const int v = neighbours.begin()[k];
+      const SphereFit& fit = fits[k];
       // A new node's pairs are new to its neighbours too, and a neighbour whose entry named one
       // of the merged nodes is re-scored now.
       if (is_new) {
         remember_pair(v, fit.cost, u);
-        const int partner = queue_.partner_of(v);
+        const int partner = memory_of(v).queued_partner;
         if (partner >= 0 && merged_[partner]) rescore(v);
       }
       if (check_flips && fit.cost < worst_remembered(u) &&
@@ -513,7 +579,8 @@ class Decimator {
   }
 
   void push_remembered_best(int u) {
-    const PairMemory& memory = memory_of(u);
+    PairMemory& memory = memory_of(u);
+    memory.queued_partner = memory.count > 0 ? memory.partner[0] : -1;
     if (memory.count > 0) queue_.set(u, memory.cost[0], memory.partner[0]);
     else queue_.erase(u);
   }
@@ -686,6 +753,7 @@ class Decimator {
   SlotLists neighbours_;  // by slot, sorted
   std::vector<int> merge_buffer_;  // a collapse's merged lists, built outside the pools
   std::vector<std::array<int, 3>> flip_candidates_;  // the flip test's triangles
+  std::vector<SphereFit> scan_fits_[2];  // a scan's pair fits, by whether its node is new
   const LeafKernels& kernels_ = leaf_kernels();
   SlotLists incident_triangles_;  // by slot: mesh triangles spanning 3 nodes
   // Per mesh triangle: the slots of the nodes its corners belong to now (kept while it spans

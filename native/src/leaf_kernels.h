@@ -44,6 +44,17 @@ inline void copy_lane(FitLanes& lanes, int from, int to) {
   }
 }
 
+/// Four of the decimation's pair fits side by side: lane k fits the sum of two nodes' quadrics
+/// (SphereQuadric's 15 doubles each) between their centres (3 doubles each), knowing a floor of
+/// its radius bound.
+struct PairFitLanes {
+  const double* first_quadric[4];
+  const double* second_quadric[4];
+  const double* first_centre[4];
+  const double* second_centre[4];
+  double radius_floor[4];
+};
+
 struct LeafKernels {
   /// Planes (TrianglePlane's layout, kPlaneDoubles each) of triangles [begin, end) of
   /// `triangles` (3 corners each) over `vertices` (3 doubles each). `corner_importance` has 3
@@ -80,6 +91,11 @@ struct LeafKernels {
   /// x y z r, bit for bit. Returns the mask of the lanes it settled (bit k for lane k); the
   /// others need fit_sphere() itself.
   int (*fit_spheres)(const FitLanes& lanes, double* spheres);
+  /// fit_sphere_with_bound_floor() of the four lanes where the floor settles it: the free
+  /// optimum with its radius within the floor, or with a negative radius clamped to 0 (a larger
+  /// bound changes neither). spheres[4 k .. 4 k + 3] and costs[k] are lane k's, bit for bit.
+  /// Returns the mask of the lanes it settled; the others need fit_sphere_with_bound_floor().
+  int (*fit_pairs)(const PairFitLanes& lanes, double* spheres, double* costs);
 };
 
 namespace baseline_kernel {

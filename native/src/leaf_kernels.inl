@@ -270,86 +270,149 @@ void cell_quadric(const LeafMeshView& mesh, const double* planes, double point_p
   quadric[14] = c;
 }
 
+// Four doubles, and per lane a mask of all ones or zeros: GCC's vector extensions, which
+// compile to one register op per step on AVX (two SSE2 ops on the baseline) and, unlike Eigen's
+// bool arrays, to masks without branches.
+typedef double FitLane __attribute__((vector_size(32)));
+typedef long long FitMask __attribute__((vector_size(32)));
+
+FitLane splat(double x) { return FitLane{x, x, x, x}; }
+FitLane lanes_at(const double* lanes) { return FitLane{lanes[0], lanes[1], lanes[2], lanes[3]}; }
+FitLane square_root(FitLane x) { return FitLane{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])}; }
+int lane_bits(FitMask m) { return int(m[0] & 1) | int(m[1] & 2) | int(m[2] & 4) | int(m[3] & 8); }
+
 // fit_sphere() (sphere_fit.cpp) four lanes at a time on its two common paths, with its
 // operations in its order: LDL^T of A, the free solve, the plausibility test, and with r
 // clamped to the violated bound the solve with A's leading 3 x 3 factor. A lane whose pivot or
-// test fails is left to fit_sphere().
-int fit_spheres(const FitLanes& in, double* spheres) {
-  using Lane = Eigen::Array4d;
-  using Mask = Eigen::Array<bool, 4, 1>;
-  auto load = [](const double* lanes) { return Lane(Eigen::Map<const Lane>(lanes)); };
-  Lane m[4][4];
-  for (int i = 0, k = 0; i < 4; ++i)
-    for (int j = i; j < 4; ++j, ++k) m[i][j] = m[j][i] = load(in.a[k]);
-  const Lane b[4] = {load(in.b[0]), load(in.b[1]), load(in.b[2]), load(in.b[3])};
-  const Lane given_radius = load(in.max_radius);
-  const Lane max_radius = (given_radius > 0.0).select(given_radius, Lane::Zero());  // std::max(0, r)
+// test fails is left to fit_sphere(): `free_found` and `clamped_found` say which succeeded.
+struct LaneFits {
+  FitLane free[4];        // the free optimum, x y z r
+  FitLane clamped[3];     // the centre with r = bound
+  FitLane bound;          // 0 if the free radius is negative, else max_radius
+  FitMask free_found;     // A factored and the free optimum plausible
+  FitMask inside;         // the free radius within [0, max_radius]
+  FitMask clamped_found;  // free_found, not inside, and the clamped centre plausible
+};
 
-  Lane l[4][4], d[4], inverse_d[4];
-  Mask factored = Mask::Constant(true);
+// `a` is A's upper triangle in SphereQuadric's order (10 lanes), b is b (4).
+LaneFits fit_lanes(const FitLane* a, const FitLane* b, FitLane given_radius,
+                   const FitLane (&u)[3], const FitLane (&v)[3]) {
+  const FitLane zero = splat(0.0);
+  const FitLane max_radius = given_radius > zero ? given_radius : zero;  // std::max(0, r)
+  FitLane m[4][4];
+  for (int i = 0, k = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j, ++k) m[i][j] = m[j][i] = a[k];
+  FitLane l[4][4], d[4], inverse_d[4];
+  FitMask factored = ~FitMask{};
   for (int j = 0; j < 4; ++j) {
-    Lane pivot = m[j][j];
+    FitLane pivot = m[j][j];
     for (int k = 0; k < j; ++k) pivot -= l[j][k] * l[j][k] * d[k];
-    factored = factored && (pivot > kFitRelativePivot * m[j][j]);
+    factored &= pivot > kFitRelativePivot * m[j][j];
     d[j] = pivot;
     inverse_d[j] = 1.0 / pivot;
     for (int i = j + 1; i < 4; ++i) {
-      Lane s = m[i][j];
+      FitLane s = m[i][j];
       for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k] * d[k];
       l[i][j] = s * inverse_d[j];
     }
   }
-  auto solve = [&](int size, const Lane* rhs, Lane* x) {
-    Lane y[4];
+  auto solve = [&](int size, const FitLane* rhs, FitLane* x) {
+    FitLane y[4];
     for (int i = 0; i < size; ++i) {
-      Lane s = rhs[i];
+      FitLane s = rhs[i];
       for (int k = 0; k < i; ++k) s -= l[i][k] * y[k];
       y[i] = s;
     }
     for (int i = size - 1; i >= 0; --i) {
-      Lane s = y[i] * inverse_d[i];
+      FitLane s = y[i] * inverse_d[i];
       for (int k = i + 1; k < size; ++k) s -= l[k][i] * x[k];
       x[i] = s;
     }
   };
 
-  Lane middle[3], offset[3];
+  FitLane middle[3], offset[3];
   for (int e = 0; e < 3; ++e) {
-    const Lane u = load(in.u[e]), v = load(in.v[e]);
-    middle[e] = 0.5 * (u + v);
-    offset[e] = v - u;
+    middle[e] = 0.5 * (u[e] + v[e]);
+    offset[e] = v[e] - u[e];
   }
-  const Lane span = (offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]).sqrt();
-  const Lane reach = kFitMaxRelativeReach * (span + max_radius) + 1e-300;
-  auto plausible = [&](const Lane* centre) -> Mask {
-    const Lane dx = centre[0] - middle[0], dy = centre[1] - middle[1], dz = centre[2] - middle[2];
+  const FitLane span = square_root(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]);
+  const FitLane reach = kFitMaxRelativeReach * (span + max_radius) + 1e-300;
+  auto plausible = [&](const FitLane* centre) -> FitMask {
+    const FitLane dx = centre[0] - middle[0], dy = centre[1] - middle[1], dz = centre[2] - middle[2];
     return dx * dx + dy * dy + dz * dz <= reach * reach;
   };
 
-  Lane free[4];
-  solve(4, b, free);
-  const Mask free_found = factored && plausible(free);
-  const Mask inside = free[3] >= 0.0 && free[3] <= max_radius;
-  const Lane bound = (free[3] < 0.0).select(Lane::Zero(), max_radius);
-  const Lane rhs[3] = {b[0] - m[0][3] * bound, b[1] - m[1][3] * bound, b[2] - m[2][3] * bound};
-  Lane clamped[3];
-  solve(3, rhs, clamped);
-  const Mask clamped_found = free_found && !inside && plausible(clamped);
+  LaneFits fits;
+  solve(4, b, fits.free);
+  fits.free_found = factored & plausible(fits.free);
+  fits.inside = (fits.free[3] >= zero) & (fits.free[3] <= max_radius);
+  fits.bound = fits.free[3] < zero ? zero : max_radius;
+  const FitLane rhs[3] = {b[0] - m[0][3] * fits.bound, b[1] - m[1][3] * fits.bound,
+                          b[2] - m[2][3] * fits.bound};
+  solve(3, rhs, fits.clamped);
+  fits.clamped_found = fits.free_found & ~fits.inside & plausible(fits.clamped);
+  return fits;
+}
 
-  int settled = 0;
-  for (int lane = 0; lane < 4; ++lane) {
-    double* sphere = spheres + 4 * lane;
-    if (free_found[lane] && inside[lane]) {
-      for (int e = 0; e < 4; ++e) sphere[e] = free[e][lane];
-    } else if (clamped_found[lane]) {
-      for (int e = 0; e < 3; ++e) sphere[e] = clamped[e][lane];
-      sphere[3] = bound[lane];
-    } else {
-      continue;
-    }
-    settled |= 1 << lane;
+int fit_spheres(const FitLanes& in, double* spheres) {
+  FitLane a[10], b[4], u[3], v[3];
+  for (int k = 0; k < 10; ++k) a[k] = lanes_at(in.a[k]);
+  for (int k = 0; k < 4; ++k) b[k] = lanes_at(in.b[k]);
+  for (int e = 0; e < 3; ++e) {
+    u[e] = lanes_at(in.u[e]);
+    v[e] = lanes_at(in.v[e]);
   }
-  return settled;
+  const LaneFits fits = fit_lanes(a, b, lanes_at(in.max_radius), u, v);
+  const FitMask free_settled = fits.free_found & fits.inside;
+  FitLane sphere[4];
+  for (int e = 0; e < 3; ++e) sphere[e] = free_settled ? fits.free[e] : fits.clamped[e];
+  sphere[3] = free_settled ? fits.free[3] : fits.bound;
+  for (int lane = 0; lane < 4; ++lane)
+    for (int e = 0; e < 4; ++e) spheres[4 * lane + e] = sphere[e][lane];
+  return lane_bits(free_settled | fits.clamped_found);
+}
+
+int fit_pairs(const PairFitLanes& in, double* spheres, double* costs) {
+  // Lane k's coefficient i of the sum of its two quadrics (the same bits in either order).
+  FitLane q[15];
+  for (int i = 0; i < 15; ++i) {
+    q[i] = FitLane{in.first_quadric[0][i], in.first_quadric[1][i], in.first_quadric[2][i], in.first_quadric[3][i]} +
+           FitLane{in.second_quadric[0][i], in.second_quadric[1][i], in.second_quadric[2][i], in.second_quadric[3][i]};
+  }
+  const FitLane* a = q;  // SphereQuadric's order: a, b, c
+  const FitLane* b = q + 10;
+  const FitLane c = q[14];
+  FitLane u[3], v[3];
+  for (int e = 0; e < 3; ++e) {
+    u[e] = FitLane{in.first_centre[0][e], in.first_centre[1][e], in.first_centre[2][e], in.first_centre[3][e]};
+    v[e] = FitLane{in.second_centre[0][e], in.second_centre[1][e], in.second_centre[2][e], in.second_centre[3][e]};
+  }
+  const LaneFits fits = fit_lanes(a, b, lanes_at(in.radius_floor), u, v);
+
+  // With the floor as the bound, only answers that a larger bound leaves alone are settled: a
+  // free radius within the floor, or a negative one clamped to 0.
+  const FitMask free_settled = fits.free_found & fits.inside;
+  const FitMask clamped_settled = fits.clamped_found & (fits.free[3] < splat(0.0));
+  // At the free optimum A s = b: the cost is c - 1/2 b.s (fit_sphere's expression); with r
+  // clamped, SphereQuadric::evaluate's, term by term.
+  const FitLane* f = fits.free;
+  const FitLane free_cost = c - 0.5 * (b[0] * f[0] + b[1] * f[1] + b[2] * f[2] + b[3] * f[3]);
+  const FitLane s[4] = {fits.clamped[0], fits.clamped[1], fits.clamped[2], fits.bound};
+  const FitLane quadratic = 0.5 * (a[0] * s[0] * s[0] + a[4] * s[1] * s[1] + a[7] * s[2] * s[2] +
+                                   a[9] * s[3] * s[3]) +
+                            a[1] * s[0] * s[1] + a[2] * s[0] * s[2] + a[3] * s[0] * s[3] +
+                            a[5] * s[1] * s[2] + a[6] * s[1] * s[3] + a[8] * s[2] * s[3];
+  const FitLane clamped_cost = quadratic - (b[0] * s[0] + b[1] * s[1] + b[2] * s[2] + b[3] * s[3]) + c;
+  const FitLane cost = free_settled ? free_cost : clamped_cost;
+  const FitLane zero = splat(0.0);
+  const FitLane kept_cost = cost > zero ? cost : zero;  // also NaN to 0, as fit_sphere does
+  FitLane sphere[4];
+  for (int e = 0; e < 4; ++e) sphere[e] = free_settled ? f[e] : s[e];
+  for (int lane = 0; lane < 4; ++lane) {
+    for (int e = 0; e < 4; ++e) spheres[4 * lane + e] = sphere[e][lane];
+    costs[lane] = kept_cost[lane];
+  }
+  return lane_bits(free_settled | clamped_settled);
 }
 
 }  // namespace
@@ -362,4 +425,5 @@ const LeafKernels leaf_kernels = {&planes,
                                   &merge_intervals,
                                   &merged_width,
                                   &cell_quadric,
-                                  &fit_spheres};
+                                  &fit_spheres,
+                                  &fit_pairs};

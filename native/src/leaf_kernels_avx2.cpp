@@ -2,6 +2,7 @@
 // alone with -mavx2 -ffp-contract=off on x86-64. Eigen is renamed here so that its templates,
 // instantiated for AVX2, never merge at link time with the baseline ones.
 #include <algorithm>
+#include <cmath>
 
 #include "leaf_kernels.h"
 

@@ -4,6 +4,7 @@
 // width lanes are two registers and a scalar here, not four and a scalar. Eigen is renamed as
 // in leaf_kernels_avx2.cpp.
 #include <algorithm>
+#include <cmath>
 
 #include "leaf_kernels.h"
 

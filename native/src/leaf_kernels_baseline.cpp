@@ -1,5 +1,6 @@
 // The leaf kernels for the baseline target (see leaf_kernels.h).
 #include <algorithm>
+#include <cmath>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products

@@ -205,35 +205,53 @@ TEST(LeafKernels, WiderBuildsGiveTheBaselineBits) {
   }
 }
 
-// Four lanes at a time, the same spheres as fit_sphere() wherever the kernel settles a lane:
-// regions of spheres (free optimum), too small a bound (r clamped to it), inward normals (r
-// clamped to 0), and flat regions, which fit_sphere() leaves to its segment fallback.
-TEST(LeafKernels, FitSpheresGivesFitSphereBits) {
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), positive(0.2, 2.0);
-  std::normal_distribution<double> normal;
-  enum Kind { kRegion, kTightBound, kInward, kFlat };
-  struct Problem {
-    SphereQuadric quadric;
-    double max_radius;
-    Eigen::Vector3d u, v;
-    Kind kind;
-  };
-  auto problem = [&](Kind kind) {
-    const Eigen::Vector3d centre(unit(random), unit(random), unit(random));
-    const double radius = positive(random);
-    Problem p{SphereQuadric(), kind == kTightBound ? 0.5 * radius : 2.0 * radius + 1.0,
-              centre + 0.3 * Eigen::Vector3d(unit(random), unit(random), unit(random)),
-              centre + 0.3 * Eigen::Vector3d(unit(random), unit(random), unit(random)), kind};
-    const Eigen::Vector3d flat_normal = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+namespace {
+
+// Fitting problems of four kinds: regions of spheres (free optimum), too small a bound (r
+// clamped to it), inward normals (r clamped to 0), and flat regions, which fit_sphere() leaves
+// to its segment fallback. The quadric is the sum of two halves, as a pair's is.
+enum Kind { kRegion, kTightBound, kInward, kFlat };
+struct Problem {
+  SphereQuadric first, second, quadric;  // quadric = first + second
+  double max_radius;
+  Eigen::Vector3d u, v;
+  Kind kind;
+};
+
+class ProblemMaker {
+ public:
+  Problem operator()(Kind kind) {
+    const Eigen::Vector3d centre(unit_(random_), unit_(random_), unit_(random_));
+    const double radius = positive_(random_);
+    Problem p{SphereQuadric(), SphereQuadric(), SphereQuadric(),
+              kind == kTightBound ? 0.5 * radius : 2.0 * radius + 1.0,
+              centre + 0.3 * Eigen::Vector3d(unit_(random_), unit_(random_), unit_(random_)),
+              centre + 0.3 * Eigen::Vector3d(unit_(random_), unit_(random_), unit_(random_)), kind};
+    const Eigen::Vector3d flat_normal = random_normal();
     for (int k = 0; k < 12; ++k) {
-      Eigen::Vector3d n = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
-      if (kind == kFlat) n = flat_normal;
+      const Eigen::Vector3d n = kind == kFlat ? flat_normal : random_normal();
       const Eigen::Vector3d point = kind == kFlat ? centre : Eigen::Vector3d(centre + radius * n);
-      p.quadric += SphereQuadric::from_plane(point, kind == kInward ? Eigen::Vector3d(-n) : n, positive(random));
+      (k % 2 ? p.second : p.first) +=
+          SphereQuadric::from_plane(point, kind == kInward ? Eigen::Vector3d(-n) : n, positive_(random_));
     }
+    p.quadric = p.first + p.second;
     return p;
-  };
+  }
+
+ private:
+  Eigen::Vector3d random_normal() {
+    return Eigen::Vector3d(normal_(random_), normal_(random_), normal_(random_)).normalized();
+  }
+  std::mt19937 random_{11};
+  std::uniform_real_distribution<double> unit_{-1.0, 1.0}, positive_{0.2, 2.0};
+  std::normal_distribution<double> normal_;
+};
+
+}  // namespace
+
+// Four lanes at a time, the same spheres as fit_sphere() wherever the kernel settles a lane.
+TEST(LeafKernels, FitSpheresGivesFitSphereBits) {
+  ProblemMaker problem;
   const std::vector<const LeafKernels*> builds = runnable_leaf_kernels();
   for (const LeafKernels* kernels : builds) {
     int settled_by_kind[4] = {0, 0, 0, 0}, lanes_by_kind[4] = {0, 0, 0, 0};
@@ -266,6 +284,48 @@ TEST(LeafKernels, FitSpheresGivesFitSphereBits) {
     // Every kind but the flat one is settled: the kernel takes the paths it claims.
     EXPECT_EQ(settled_by_kind[kRegion], lanes_by_kind[kRegion]);
     EXPECT_EQ(settled_by_kind[kTightBound], lanes_by_kind[kTightBound]);
+    EXPECT_EQ(settled_by_kind[kInward], lanes_by_kind[kInward]);
+    EXPECT_EQ(settled_by_kind[kFlat], 0);
+  }
+}
+
+// The decimation's pair fits, four lanes at a time: fit_sphere_with_bound_floor()'s sphere and
+// cost, bit for bit, wherever the kernel settles a lane. With the floor below the true bound, a
+// lane whose free radius is above the floor is not settled: the true bound decides it.
+TEST(LeafKernels, FitPairsGivesFitSphereWithBoundFloorBits) {
+  ProblemMaker problem;
+  for (const LeafKernels* kernels : runnable_leaf_kernels()) {
+    int settled_by_kind[4] = {0, 0, 0, 0}, lanes_by_kind[4] = {0, 0, 0, 0};
+    for (int batch = 0; batch < 400; ++batch) {
+      Problem problems[4];
+      PairFitLanes lanes;
+      for (int lane = 0; lane < 4; ++lane) {
+        const Problem& p = problems[lane] = problem(static_cast<Kind>((batch + lane) % 4));
+        lanes.first_quadric[lane] = p.first.a;
+        lanes.second_quadric[lane] = p.second.a;
+        lanes.first_centre[lane] = p.u.data();
+        lanes.second_centre[lane] = p.v.data();
+        lanes.radius_floor[lane] = batch % 2 ? 0.5 * p.max_radius : p.max_radius;
+      }
+      double spheres[16], costs[4];
+      const int settled = kernels->fit_pairs(lanes, spheres, costs);
+      for (int lane = 0; lane < 4; ++lane) {
+        const Problem& p = problems[lane];
+        ++lanes_by_kind[p.kind];
+        if (!(settled >> lane & 1)) continue;
+        ++settled_by_kind[p.kind];
+        const SphereFit expected = fit_sphere_with_bound_floor(
+            p.quadric, lanes.radius_floor[lane], [&] { return p.max_radius; }, p.u, p.v);
+        ASSERT_EQ(std::memcmp(expected.sphere.data(), spheres + 4 * lane, 4 * sizeof(double)), 0)
+            << "batch " << batch << " lane " << lane << " kind " << p.kind;
+        ASSERT_EQ(std::memcmp(&expected.cost, costs + lane, sizeof(double)), 0)
+            << "batch " << batch << " lane " << lane << " kind " << p.kind;
+      }
+    }
+    // Free optima within the floor and radii clamped to 0 are settled; a radius clamped to the
+    // bound, above the floor, and flat regions are not.
+    EXPECT_EQ(settled_by_kind[kRegion], lanes_by_kind[kRegion]);
+    EXPECT_EQ(settled_by_kind[kTightBound], 0);
     EXPECT_EQ(settled_by_kind[kInward], lanes_by_kind[kInward]);
     EXPECT_EQ(settled_by_kind[kFlat], 0);
   }
