@@ -642,21 +642,9 @@ class Decimator {
       for (const int x : neighbours_[slot]) prefetch(neighbours_[slot_[x]].begin());
   }
 
-  // What the flip test of u and v reads: triangles, their corners, the corners' centres,
-  // chains of loads from scattered memory. Asking for each level of all the triangles before
-  // reading it lets their misses overlap.
-  void prefetch_flip_test(int a, int b) const {
-    for (const int slot : {a, b})
-      for (const int t : incident_triangles_[slot]) prefetch(&corner_slots_[t]);
-    for (const int slot : {a, b})
-      for (const int t : incident_triangles_[slot])
-        for (const int corner : corner_slots_[t]) prefetch(&slot_centre_[corner]);
-  }
-
   // Would moving u and v to `centre` turn a surviving triangle of the complex over?
   bool flips_a_triangle(int u, int v, const Eigen::Vector3d& centre) {
     const int a = slot_[u], b = slot_[v];
-    prefetch_flip_test(a, b);
     // First the triangles that keep an orientation, as (moving, next, previous) corner slots:
     // not one that has degenerated, nor one that holds both and becomes an edge. Which they are
     // is unpredictable, so they are gathered by arithmetic, and the tests that follow do not
