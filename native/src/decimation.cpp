@@ -500,12 +500,15 @@ class Decimator {
   void scan_pairs(int u, bool check_flips, bool is_new = false) {
     forget_pairs(u);
     // The partners' data is scattered: ask for all of it at once, so that the cache misses
-    // overlap instead of each fit waiting for its own.
-    for (const int v : neighbours_of(u)) {
-      const int b = slot_[v];
-      prefetch_object(quadric_[b]);
-      prefetch_object(slot_centre_[b]);
-      prefetch_object(memory_[b]);
+    // overlap instead of each fit waiting for its own. A new node's was asked for a collapse
+    // earlier (prefetch_pair_neighbourhood).
+    if (!is_new) {
+      for (const int v : neighbours_of(u)) {
+        const int b = slot_[v];
+        prefetch_object(quadric_[b]);
+        prefetch_object(slot_centre_[b]);
+        prefetch_object(memory_[b]);
+      }
     }
     // All the fits first (they read nothing the bookkeeping writes). A new node's scan can
     // rescan a neighbour, which is not new: each kind has its own buffer.
@@ -621,7 +624,7 @@ class Decimator {
   }
 
   // What the lists of u and v point to (asked for by prefetch_pair_lists): their triangles'
-  // corners, and their neighbours' lists and the data scoring w's pairs reads.
+  // corners, and their neighbours' lists and the data scoring w's pairs reads and writes.
   void prefetch_pair_neighbourhood(int u, int v) const {
     for (const int slot : {slot_[u], slot_[v]}) {
       for (const int t : incident_triangles_[slot]) prefetch(&corner_slots_[t]);
@@ -631,6 +634,7 @@ class Decimator {
         prefetch_object(quadric_[b]);
         prefetch(&slot_centre_[b]);
         prefetch(&slot_width_[b]);
+        prefetch_object(memory_[b]);
       }
     }
   }
