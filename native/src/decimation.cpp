@@ -703,9 +703,7 @@ class Decimator {
     const int count = merge_sorted(nu, nv, is_u_or_v, merged);
     neighbours_.replace(slot, merged, count);
     neighbours_.clear(v_slot);
-    // Each list's header, then its entries, for all of them before any is read.
-    for (int i = 0; i < count; ++i) prefetch(neighbours_.header(slot_[merged[i]]));
-    for (int i = 0; i < count; ++i) prefetch(neighbours_of(merged[i]).begin());
+    // (Their headers and entries were asked for a collapse earlier, and at this one's start.)
     for (int i = 0; i < count; ++i) neighbours_.drop_and_append(slot_[merged[i]], is_u_or_v, w);
     // Triangles of w: those of u and v, with v's slot renamed to w's (u's), that still span
     // three nodes. One that held both u and v degenerates, so none is kept twice.
