@@ -430,32 +430,45 @@ class Decimator {
   }
 
   // fit_pair(pair(k)) for k in [0, count), into fits: four at a time through the lane kernel,
-  // and one by one for the lanes it leaves (about one in fifteen). Spare lanes repeat the last
-  // pair.
+  // and one by one for the lanes it leaves (about one in fifteen), which mostly need the
+  // pair's intervals: those of a group of pairs are asked for together, so that their misses
+  // overlap. Spare lanes repeat the last pair.
   template <typename Pair>
   void fit_pairs(int count, const Pair& pair, SphereFit* fits) const {
-    for (int begin = 0; begin < count; begin += 4) {
-      PairFitLanes lanes;
-      int first[4], second[4];
-      for (int lane = 0; lane < 4; ++lane) {
-        std::tie(first[lane], second[lane]) = pair(std::min(begin + lane, count - 1));
-        const int a = slot_[first[lane]], b = slot_[second[lane]];
-        lanes.first_quadric[lane] = quadric_[a].a;
-        lanes.second_quadric[lane] = quadric_[b].a;
-        lanes.first_centre[lane] = slot_centre_[a].data();
-        lanes.second_centre[lane] = slot_centre_[b].data();
-        lanes.radius_floor[lane] = kRadiusBoundFactor * std::max(slot_width_[a], slot_width_[b]);
-      }
-      double spheres[16], costs[4];
-      const int settled = kernels_.fit_pairs(lanes, spheres, costs);
-      for (int lane = 0; lane < 4 && begin + lane < count; ++lane) {
-        SphereFit& fit = fits[begin + lane];
-        if (settled >> lane & 1) {
+    constexpr int kGroup = 16;
+    for (int group = 0; group < count; group += kGroup) {
+      const int group_end = std::min(count, group + kGroup);
+      int left[kGroup];
+      int left_count = 0;
+      for (int begin = group; begin < group_end; begin += 4) {
+        PairFitLanes lanes;
+        for (int lane = 0; lane < 4; ++lane) {
+          const auto [u, v] = pair(std::min(begin + lane, group_end - 1));
+          const int a = slot_[u], b = slot_[v];
+          lanes.first_quadric[lane] = quadric_[a].a;
+          lanes.second_quadric[lane] = quadric_[b].a;
+          lanes.first_centre[lane] = slot_centre_[a].data();
+          lanes.second_centre[lane] = slot_centre_[b].data();
+          lanes.radius_floor[lane] = kRadiusBoundFactor * std::max(slot_width_[a], slot_width_[b]);
+        }
+        double spheres[16], costs[4];
+        const int settled = kernels_.fit_pairs(lanes, spheres, costs);
+        for (int lane = 0; lane < 4 && begin + lane < group_end; ++lane) {
+          SphereFit& fit = fits[begin + lane];
           fit.sphere = Eigen::Map<const Eigen::Vector4d>(spheres + 4 * lane);
           fit.cost = costs[lane];
-        } else {
-          fit = fit_pair(first[lane], second[lane]);
+          left[left_count] = begin + lane;
+          left_count += !(settled >> lane & 1);
         }
+      }
+      for (int i = 0; i < left_count; ++i) {
+        const auto [u, v] = pair(left[i]);
+        prefetch_object(width_[slot_[u]]);
+        prefetch_object(width_[slot_[v]]);
+      }
+      for (int i = 0; i < left_count; ++i) {
+        const auto [u, v] = pair(left[i]);
+        fits[left[i]] = fit_pair(u, v);
       }
     }
   }
