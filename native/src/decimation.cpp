@@ -359,7 +359,10 @@ class Decimator {
       fit_pairs(count, [&](int k) { return pairs[begin + k]; }, fits);
       for (int k = 0; k < count; ++k) cost[begin + k] = fits[k].cost;
     }
+    // The second ends' memories are scattered: each is asked for a few pairs ahead.
+    constexpr size_t kAhead = 8;
     for (size_t p = 0; p < pairs.size(); ++p) {
+      if (p + kAhead < pairs.size()) prefetch_object(memory_of(pairs[p + kAhead].second));
       remember_pair(pairs[p].first, cost[p], pairs[p].second);
       remember_pair(pairs[p].second, cost[p], pairs[p].first);
     }
