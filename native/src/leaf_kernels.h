@@ -1,9 +1,10 @@
 #pragma once
-// The per-vertex ingredients of the metric (vertex_quadrics.h) as kernels behind plain
-// pointers, so that the same source (leaf_kernels.inl) is compiled three times: for the
-// baseline x86-64 target, for AVX2, where the 33 width lanes fit in registers, and for AVX-512,
-// where they take half as many. All are built without FMA contraction, so they give the same
-// bits and the decimation and a refit agree whichever one runs. Private to the library.
+// The per-vertex ingredients of the metric (vertex_quadrics.h), and sphere fits four at a time,
+// as kernels behind plain pointers, so that the same source (leaf_kernels.inl) is compiled three
+// times: for the baseline x86-64 target, for AVX2, where the 33 width lanes fit in registers,
+// and for AVX-512, where they take half as many. All are built without FMA contraction, so they
+// give the same bits and the decimation and a refit agree whichever one runs. Private to the
+// library.
 
 #include <vector>
 
