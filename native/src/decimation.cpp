@@ -369,10 +369,8 @@ class Decimator {
     std::vector<PairQueue::Entry> entries;
     entries.reserve(alive_count_);
     for (int u = 0; u < node_count_; ++u) {
-      if (merged_[u]) continue;
-      PairMemory& memory = memory_of(u);
-      memory.queued_partner = memory.count > 0 ? memory.partner[0] : -1;
-      if (memory.count > 0) entries.push_back({memory.partner[0], u, memory.cost[0]});
+      PairQueue::Entry entry;
+      if (!merged_[u] && remembered_best(u, entry)) entries.push_back(entry);
     }
     queue_.assign(entries);
   }
@@ -597,10 +595,18 @@ class Decimator {
     memory.partner[slot] = v;
   }
 
-  void push_remembered_best(int u) {
+  // u's queue entry: its cheapest remembered pair, noted in its memory as queued; false if it
+  // remembers none.
+  bool remembered_best(int u, PairQueue::Entry& entry) {
     PairMemory& memory = memory_of(u);
     memory.queued_partner = memory.count > 0 ? memory.partner[0] : -1;
-    if (memory.count > 0) queue_.set(u, memory.cost[0], memory.partner[0]);
+    entry = {memory.partner[0], u, memory.cost[0]};
+    return memory.count > 0;
+  }
+
+  void push_remembered_best(int u) {
+    PairQueue::Entry entry;
+    if (remembered_best(u, entry)) queue_.set(u, entry.cost, entry.partner);
     else queue_.erase(u);
   }
 
