@@ -72,9 +72,8 @@ class PairQueue {
   }
 
   void set(int node, double cost, int partner) {
-    const Entry entry{partner, node, cost + 0.0};  // + 0.0: -0.0 would order as the largest
     const int i = position_[node] < 0 ? size_++ : position_[node];
-    restore(i, entry);
+    restore(i, keyed(partner, node, cost));
   }
 
   // `to` takes over from's entry (same cost and partner), as if from's were erased and to's
@@ -93,7 +92,7 @@ class PairQueue {
   void assign(const std::vector<Entry>& entries) {
     for (int i = 0; i < size_; ++i) position_[heap_[i].node] = -1;
     size_ = static_cast<int>(entries.size());
-    for (int i = 0; i < size_; ++i) place(i, {entries[i].partner, entries[i].node, entries[i].cost + 0.0});
+    for (int i = 0; i < size_; ++i) place(i, keyed(entries[i].partner, entries[i].node, entries[i].cost));
     for (int i = (size_ - 2) / 4; i >= 0 && size_ > 1; --i) {
       const Entry entry = heap_[i];
       sift_down(i, entry);
@@ -117,6 +116,8 @@ class PairQueue {
     return key;
   }
   static bool before(const Entry& a, const Entry& b) { return key(a) < key(b); }
+  // The entry as the heap keeps it: + 0.0, since -0.0 would order as the largest.
+  static Entry keyed(int partner, int node, double cost) { return {partner, node, cost + 0.0}; }
   // Puts entry at i, then up or down to where the heap order wants it.
   void restore(int i, const Entry& entry) {
     if (i > 0 && before(entry, heap_[(i - 1) / 4])) sift_up(i, entry);
