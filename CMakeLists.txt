@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.20)
 project(spheremesh VERSION 0.1.0 LANGUAGES CXX)
 
 # Sphere-meshes (Thiery, Guy, Boubekeur 2013): native engine, CLI, Python module and Blender add-on.

@@ -36,13 +36,18 @@ def material(part):
     colour = COLOURS[part]
     created = bpy.data.materials.new(name)
     created.diffuse_color = colour
-    created.use_nodes = True
+    if bpy.app.version < (5, 0, 0):  # materials always use nodes from 5.0 on
+        created.use_nodes = True
     shader = created.node_tree.nodes.get("Principled BSDF")
     shader.inputs["Base Color"].default_value = colour
     if colour[3] < 1.0:
         shader.inputs["Alpha"].default_value = colour[3]
-        created.blend_method = "BLEND"
-        created.show_transparent_back = False
+        if hasattr(created, "surface_render_method"):  # 4.2+: EEVEE Next's settings
+            created.surface_render_method = "BLENDED"
+            created.use_transparency_overlap = False
+        else:
+            created.blend_method = "BLEND"
+            created.show_transparent_back = False
     return created
 
 

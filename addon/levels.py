@@ -2,7 +2,8 @@
 toggles share."""
 import numpy as np
 
-from . import _spheremesh, display_builder, rig_builder, session_state
+from . import display_builder, rig_builder, session_state
+from .native import _spheremesh
 
 
 def show_level(source, session, sphere_count):

@@ -48,7 +48,8 @@ def new_mesh(name, vertices, triangles=None, edges=None, smooth=False):
         mesh.loops.foreach_set("vertex_index", np.ascontiguousarray(triangles, dtype=np.int32).ravel())
         mesh.polygons.add(count)
         mesh.polygons.foreach_set("loop_start", np.arange(0, count * 3, 3, dtype=np.int32))
-        mesh.polygons.foreach_set("loop_total", np.full(count, 3, dtype=np.int32))
+        if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:  # before 3.6
+            mesh.polygons.foreach_set("loop_total", np.full(count, 3, dtype=np.int32))
         mesh.polygons.foreach_set("use_smooth", np.full(count, smooth, dtype=bool))
     mesh.update(calc_edges=True)
     return mesh

@@ -11,7 +11,8 @@ import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper
 
-from . import _spheremesh, display_builder, export, levels, mesh_arrays, rig_builder, session_state
+from . import display_builder, export, levels, mesh_arrays, rig_builder, session_state
+from .native import _spheremesh
 from .display_builder import SOURCE_PROPERTY
 
 
@@ -140,7 +141,10 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         self._area = context.area  # modal() runs from timer events, which carry no area
         self._progress = _spheremesh.Progress()
         self._outcome = {}
-        self._thread = threading.Thread(target=self._build, args=inputs[1:], daemon=True)
+        # The thread gets copies: an operator's properties are Blender data, not to be read
+        # off the main thread.
+        options = {"sigma": self.sigma, "enrichment": self.enrichment}
+        self._thread = threading.Thread(target=self._build, args=(*inputs[1:], options), daemon=True)
         self._thread.start()
         window_manager = context.window_manager
         self._timer = window_manager.event_timer_add(0.1, window=context.window)
@@ -148,10 +152,9 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         window_manager.modal_handler_add(self)
         return {"RUNNING_MODAL"}
 
-    def _build(self, vertices, triangles):
+    def _build(self, vertices, triangles, options):
         try:
-            self._outcome["hierarchy"] = _spheremesh.Hierarchy(
-                vertices, triangles, sigma=self.sigma, enrichment=self.enrichment, progress=self._progress)
+            self._outcome["hierarchy"] = _spheremesh.Hierarchy(vertices, triangles, progress=self._progress, **options)
         except (ValueError, _spheremesh.Cancelled) as error:
             self._outcome["error"] = error
 

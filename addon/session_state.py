@@ -11,7 +11,7 @@ import uuid
 import bpy
 from bpy.app.handlers import persistent
 
-from . import _spheremesh
+from .native import _spheremesh
 
 HIERARCHY_PROPERTY = "sphere_meshes_hierarchy"
 
@@ -46,6 +46,18 @@ def session_of(obj):
     return session
 
 
+def _save_hierarchy_bytes(obj, hierarchy):
+    """Writes the hierarchy into the object's custom property, checked: Blender 4.x leaves a
+    bytes property empty or short when it is assigned over an existing one, so it is removed
+    first."""
+    data = hierarchy.to_bytes()
+    if HIERARCHY_PROPERTY in obj:
+        del obj[HIERARCHY_PROPERTY]
+    obj[HIERARCHY_PROPERTY] = data
+    if len(obj[HIERARCHY_PROPERTY]) != len(data):
+        raise RuntimeError(f"Blender kept {len(obj[HIERARCHY_PROPERTY])} of the hierarchy's {len(data)} bytes")
+
+
 def start_session(obj, hierarchy):
     """Makes `hierarchy` the object's new session (a fresh key: nothing of an older one is kept)."""
     settings = obj.sphere_meshes
@@ -53,7 +65,7 @@ def start_session(obj, hierarchy):
     settings.revision = 1
     settings.min_spheres = hierarchy.min_spheres
     settings.max_spheres = hierarchy.max_spheres
-    obj[HIERARCHY_PROPERTY] = hierarchy.to_bytes()
+    _save_hierarchy_bytes(obj, hierarchy)
     _sessions[settings.session_key] = Session(settings.revision, hierarchy)
 
 
@@ -63,7 +75,7 @@ def store_hierarchy(obj, session):
     settings.revision += 1
     session.revision = settings.revision
     session.last_level = None
-    obj[HIERARCHY_PROPERTY] = session.hierarchy.to_bytes()
+    _save_hierarchy_bytes(obj, session.hierarchy)
 
 
 def level(session, sphere_count, fitted):

@@ -20,20 +20,76 @@ add_test(NAME fetch_real_meshes
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fetch_meshes.py --dir ${SPHEREMESH_MESH_DIR})
 set_tests_properties(fetch_real_meshes PROPERTIES FIXTURES_SETUP real_meshes)
 
-# The add-on's headless tests: every tests/addon/test_*.py runs in `blender -b` with the staged
-# add-on enabled (added by the add-on's owner; skipped when Blender or the module is not built).
-find_program(BLENDER_EXECUTABLE blender)
-if(SPHEREMESH_BUILD_PYTHON AND BLENDER_EXECUTABLE)
-  file(GLOB SPHEREMESH_ADDON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/addon/test_*.py)
+# The add-on's headless tests: every tests/addon/test_*.py runs in every Blender of the matrix
+# below, as addon[<blender>]/<test>. A Blender that is missing gets a test that fails and says
+# so: the matrix never passes by leaving one out. tools/run_tests.sh lists what ran.
+file(GLOB SPHEREMESH_ADDON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/addon/test_*.py)
+set(SPHEREMESH_EXTENSION_DIR ${PROJECT_BINARY_DIR}/extension)  # bindings/ builds both zips there
+set(SPHEREMESH_EXTENSION_ZIP ${SPHEREMESH_EXTENSION_DIR}/sphere_meshes-${PROJECT_VERSION}-linux_x64.zip)
+set(SPHEREMESH_RUN_INSTALLED ${CMAKE_CURRENT_SOURCE_DIR}/addon/run_installed.py)
+
+function(spheremesh_addon_tests blender)  # the command that runs a test script follows
   foreach(test_script ${SPHEREMESH_ADDON_TESTS})
     get_filename_component(test_name ${test_script} NAME_WE)
-    add_test(NAME addon_${test_name}
-      COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --addons sphere_meshes
-              --python-exit-code 1 --python ${test_script})
-    set_tests_properties(addon_${test_name} PROPERTIES
-      ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/blender;SPHEREMESH_MESH_DIR=${SPHEREMESH_MESH_DIR}"
-      TIMEOUT 300)
+    string(REPLACE "@TEST@" ${test_script} command "${ARGN}")
+    add_test(NAME addon[${blender}]/${test_name} COMMAND ${command})
+    set_tests_properties(addon[${blender}]/${test_name} PROPERTIES TIMEOUT 600)
   endforeach()
+endfunction()
+
+function(spheremesh_missing_blender blender reason)
+  add_test(NAME addon[${blender}]/missing COMMAND ${CMAKE_COMMAND} -E echo "${blender}: ${reason}")
+  set_tests_properties(addon[${blender}]/missing PROPERTIES WILL_FAIL ON)
+endfunction()
+
+if(SPHEREMESH_BUILD_PYTHON AND SPHEREMESH_BUILD_WHEELS)
+  # a) Debian's own Blender (3.4 on Debian 12), the legacy zip installed from Preferences.
+  find_program(BLENDER_EXECUTABLE blender)
+  if(BLENDER_EXECUTABLE)
+    spheremesh_addon_tests(debian-blender /usr/bin/python3 ${SPHEREMESH_RUN_INSTALLED} --blender ${BLENDER_EXECUTABLE}
+                           --legacy ${SPHEREMESH_EXTENSION_DIR}/sphere_meshes-legacy-${PROJECT_VERSION}.zip @TEST@)
+  else()
+    spheremesh_missing_blender(debian-blender "no blender on PATH: run tools/install_dependencies.sh")
+  endif()
+  # b, c) Official Blenders (PyPI's bpy), the extension zip installed into a fresh repository.
+  foreach(requirement ${SPHEREMESH_OFFICIAL_BLENDERS})
+    string(REPLACE "bpy==" "official-" blender ${requirement})
+    execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/tools/cached_venv.sh --offline ${requirement}
+                    OUTPUT_VARIABLE venv OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_VARIABLE why RESULT_VARIABLE missing)
+    if(missing)
+      spheremesh_missing_blender(${blender} "${why}")
+    else()
+      spheremesh_addon_tests(${blender} ${venv}/bin/python ${SPHEREMESH_RUN_INSTALLED}
+                             --extension ${SPHEREMESH_EXTENSION_ZIP} @TEST@)
+    endif()
+  endforeach()
+  # c) Debian 13's Blender 4.3 on Python 3.13 and NumPy 2 (the cp313 wheel), in its root, where
+  # the source and build folders are bound at /spheremesh and /spheremesh-build.
+  set(in_root ${PROJECT_SOURCE_DIR}/tools/in_debian_root.sh)
+  set(binds --bind ${PROJECT_SOURCE_DIR}:/spheremesh --bind ${PROJECT_BINARY_DIR}:/spheremesh-build --)
+  file(RELATIVE_PATH zip_in_build ${PROJECT_BINARY_DIR} ${SPHEREMESH_EXTENSION_ZIP})
+  file(RELATIVE_PATH runner_in_source ${PROJECT_SOURCE_DIR} ${SPHEREMESH_RUN_INSTALLED})
+  foreach(test_script ${SPHEREMESH_ADDON_TESTS})
+    file(RELATIVE_PATH test_in_source ${PROJECT_SOURCE_DIR} ${test_script})
+    get_filename_component(test_name ${test_script} NAME_WE)
+    add_test(NAME addon[debian13-blender]/${test_name}
+      COMMAND bash ${in_root} blender13 ${binds} python3 /spheremesh/${runner_in_source} --blender /usr/bin/blender
+              --extension /spheremesh-build/${zip_in_build} /spheremesh/${test_in_source})
+    set_tests_properties(addon[debian13-blender]/${test_name} PROPERTIES TIMEOUT 600)
+  endforeach()
+  # d) The wheels on clean machines (Debian minbase roots with python3 and python3-numpy only).
+  foreach(pair clean12:cp311 clean13:cp313)
+    string(REPLACE ":" ";" pair ${pair})
+    list(GET pair 0 root)
+    list(GET pair 1 python_tag)
+    add_test(NAME wheel[${python_tag}]/clean_machine
+      COMMAND bash ${in_root} ${root} ${binds} python3 /spheremesh/tests/wheels/check_clean_machine.py
+              /spheremesh-build/wheels ${python_tag} /spheremesh/data/elephant.off)
+  endforeach()
+  # Every wheel names a manylinux policy and needs nothing outside it.
+  add_test(NAME wheel/manylinux_policy
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/wheels/check_policy.py ${SPHEREMESH_BUILD_VENV}/bin/python
+            ${SPHEREMESH_WHEEL_DIR} ${PROJECT_VERSION})
 endif()
 
 # The Python module's own tests: every tests/python/test_*.py runs in the interpreter the module

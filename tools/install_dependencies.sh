@@ -1,24 +1,36 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the build, the tests and the add-on need (run as root).
+# Installs what the build, the tests and the add-on need (run as root on Debian 12): Debian's
+# packages, then the PyPI tools of the build and the official Blenders (cached venvs), then the
+# Debian roots of the test matrix (cached debootstrap roots). Each step is skipped when what it
+# makes is there already, so a second run costs a few seconds and needs no network.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 PACKAGES=(
   cmake g++ make ccache
   libeigen3-dev libopenmesh-dev nlohmann-json3-dev libsuitesparse-dev
-  pybind11-dev python3-dev python3-numpy
+  python3-dev python3-numpy python3.11-venv
   libgtest-dev googletest
   libmeshoptimizer-dev            # benchmarks only: the meshoptimizer baseline
-  blender                         # Debian's Blender 3.4, for the add-on and its tests
+  blender                         # Debian's Blender 3.4, for the legacy add-on and its tests
   xvfb xauth                      # panel screenshots in a real window
+  debootstrap                     # the Debian 13 and clean roots of the test matrix
 )
 missing=()
 for package in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install_dependencies: all packages present"
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install_dependencies: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-echo "install_dependencies: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -q
-apt-get install -y -q --no-install-recommends "${missing[@]}"
+# pybind11, auditwheel and patchelf for the wheels; the official Blenders as bpy modules.
+bash tools/cached_venv.sh $(cat tools/build_requirements.txt) >/dev/null
+grep -E '^bpy==' tools/official_blenders.txt | while read -r blender; do
+  bash tools/cached_venv.sh "$blender" </dev/null >/dev/null
+done
+grep -vE '^(#|$)' tools/debian_roots.txt | while read -r root _; do
+  bash tools/debian_root.sh "$root" </dev/null >/dev/null
+done
+echo "install_dependencies: Debian packages, build tools, official Blenders and Debian roots ready"

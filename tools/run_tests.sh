@@ -1,10 +1,20 @@
 #!/usr/bin/env bash
-# The README's second command: builds (if needed) and runs every test: the GoogleTest suite,
-# the real-mesh suite (meshes fetched and checked on first use), the CLI contract and the
-# add-on's headless Blender tests, all through CTest.
+# The README's second command: installs what is missing, builds (the extension too) and runs
+# every test through CTest: the GoogleTest suite, the real-mesh suite (meshes fetched and
+# checked on first use), the CLI contract, the Python module's tests, the wheels on clean
+# machines, and the add-on's headless suite in every Blender of the matrix. Ends with the list
+# of the Blenders that ran it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Debian's own tools only: a Python earlier on PATH (pyenv, a venv) would become the stdlib of
+# Debian's Blender, which embeds the system Python and finds its prefix through PATH.
+export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 bash tools/install_dependencies.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure -j2 --timeout 600
+cmake --build build -j"$(nproc)" --target extension
+status=0
+ctest --test-dir build --output-on-failure -j2 --timeout 900 || status=$?
+echo "Blenders that ran the add-on suite (runs per Blender, Python and NumPy):"
+grep -ho "blender_scene: Blender .*" build/Testing/Temporary/LastTest.log | sort | uniq -c || echo "  none"
+exit $status

@@ -3,8 +3,10 @@
 Not a test itself (CTest runs tests/addon/test_*.py); scripts import it after putting this
 folder on sys.path.
 """
+import importlib
 import os
 import pathlib
+import sys
 
 import bpy
 import numpy as np
@@ -15,9 +17,21 @@ MESH_CACHE = pathlib.Path(os.environ.get("SPHEREMESH_MESH_DIR", pathlib.Path.hom
 
 
 def require_addon():
-    """Fails loudly if `--addons sphere_meshes` did not enable the add-on (Blender only warns).
-    (--addons registers it without adding it to the preferences.)"""
+    """Fails loudly if the add-on is not enabled (`--addons` only warns), and says which Blender,
+    Python, NumPy and add-on package run: tools/run_tests.sh lists these lines."""
     assert hasattr(bpy.types.Object, "sphere_meshes"), "the sphere_meshes add-on is not enabled"
+    package = addon_module("native").__package__
+    print(f"blender_scene: Blender {bpy.app.version_string}, Python {sys.version.split()[0]}, "
+          f"NumPy {np.__version__}, add-on {package}", flush=True)
+
+
+def addon_module(name):
+    """The add-on's submodule `name`, whichever way it was installed: `sphere_meshes` as a legacy
+    add-on, `bl_ext.<repository>.sphere_meshes` as an extension."""
+    packages = [package for package in sys.modules
+                if package == "sphere_meshes" or (package.startswith("bl_ext.") and package.endswith(".sphere_meshes"))]
+    assert len(packages) == 1, f"expected one sphere_meshes package, found {packages}"
+    return importlib.import_module(f"{packages[0]}.{name}")
 
 
 def read_off(path):

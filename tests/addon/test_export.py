@@ -13,8 +13,10 @@ import numpy as np  # noqa: E402
 PRIMITIVE = re.compile(r"^(sphere|edge|triangle)\.\d+$")
 
 blender_scene.require_addon()
-# Debian's Blender 3.4 glTF importer still uses np.bool, which numpy 1.24 removed.
-np.bool = bool
+# Debian's Blender 3.4 glTF importer still uses np.bool, which NumPy 1.24 to 1.26 lack (2.0 has
+# it again, as its own type: leave that one alone).
+if not hasattr(np, "bool"):
+    np.bool = bool
 
 
 def rigged_elephant():
@@ -37,8 +39,10 @@ def groups_weighing_after_limit(obj, limit=4):
 
 
 def check_imported_skin(primitives, weighing, rest, label):
-    meshes = [obj for obj in bpy.data.objects if obj.type == "MESH"]
     armatures = [obj for obj in bpy.data.objects if obj.type == "ARMATURE"]
+    # The glTF importer of 4.2+ adds an icosphere as the bones' display shape.
+    bone_shapes = {bone.custom_shape for armature in armatures for bone in armature.pose.bones}
+    meshes = [obj for obj in bpy.data.objects if obj.type == "MESH" and obj not in bone_shapes]
     assert len(meshes) == 1 and len(armatures) == 1, (label, [o.name for o in bpy.data.objects])
     mesh, armature = meshes[0], armatures[0]
     roots = [bone.name for bone in armature.data.bones if bone.parent is None]

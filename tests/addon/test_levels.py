@@ -17,7 +17,7 @@ tolerance = 1e-4 * diagonal
 
 assert bpy.ops.sphere_meshes.approximate(spheres=30) == {"FINISHED"}
 assert bpy.ops.sphere_meshes.build_rig() == {"FINISHED"}
-from sphere_meshes import session_state  # noqa: E402  (the add-on's own module, to see its cache)
+session_state = blender_scene.addon_module("session_state")  # the add-on's own, to see its cache
 solver = session_state.session_of(elephant).skinning_solver
 assert solver is not None
 
