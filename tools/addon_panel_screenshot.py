@@ -1,22 +1,35 @@
-"""Screenshot of the add-on's N-panel in a real Blender window (run under Xvfb), for docs/.
+"""Screenshot of the add-on in a real Blender window (run under Xvfb), for docs/ and the README.
 
     BLENDER_USER_SCRIPTS=$PWD/build/blender xvfb-run -a -s "-screen 0 1600x1000x24" \
         blender --factory-startup --enable-event-simulate --window-geometry 0 0 1600 1000 \
         --addons sphere_meshes --python tools/addon_panel_screenshot.py -- docs/panel.png
+    ... blender ... --python tools/addon_panel_screenshot.py -- docs/extension.png --extension ZIP
 
 Rigs the bundled elephant, opens the sidebar on the "Sphere Meshes" tab (simulated Ctrl+Wheel:
-Blender 3.4 has no API to pick a tab), saves the screenshot and quits.
+Blender 3.4 has no API to pick a tab), saves the screenshot and quits. With --extension, the zip
+is first installed as an artist installs it (tests/addon/run_installed.py), and the Properties
+editor shows the add-on's entry in Preferences > Add-ons instead. With SPHEREMESH_XVFB_SCREEN
+naming Xvfb's screen file (`Xvfb -fbdir`), the picture is taken from there.
 """
+import argparse
 import math
+import os
 import pathlib
 import sys
+import tempfile
 
 REPOSITORY = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPOSITORY / "tests" / "addon"))
+sys.path[:0] = [str(REPOSITORY / "tests" / "addon"), str(REPOSITORY / "tools")]
 import blender_scene  # noqa: E402
 import bpy  # noqa: E402
+import run_installed  # noqa: E402
+import xwd_to_png  # noqa: E402
 
-OUTPUT = pathlib.Path(sys.argv[sys.argv.index("--") + 1] if "--" in sys.argv else REPOSITORY / "docs" / "panel.png")
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("output", type=pathlib.Path, nargs="?", default=REPOSITORY / "docs" / "panel.png")
+parser.add_argument("--extension", type=pathlib.Path, help="install this extension zip first")
+ARGUMENTS = parser.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
+OUTPUT = ARGUMENTS.output
 TAB = "Sphere Meshes"
 
 
@@ -76,16 +89,38 @@ def next_tab():
     window.event_simulate(type="LEFT_CTRL", value="RELEASE", x=x, y=y)
 
 
+def show_addon_preferences():
+    """The Properties editor becomes Preferences > Add-ons, filtered to this add-on."""
+    window = bpy.context.window_manager.windows[0]
+    area = next(a for a in window.screen.areas if a.type == "PROPERTIES")
+    area.type = "PREFERENCES"
+    bpy.context.preferences.active_section = "ADDONS"
+    bpy.context.window_manager.addon_search = "Sphere"
+    package = blender_scene.addon_module("native").__package__
+    bpy.ops.preferences.addon_expand(module=package)
+    # Widen the right-hand column, so the entry is readable: drag its border 400 px left.
+    view = next(a for a in window.screen.areas if a.type == "VIEW_3D")
+    with bpy.context.temp_override(window=window, area=view):
+        bpy.ops.screen.area_move(x=view.x + view.width, y=area.y + area.height // 2, delta=-400)
+
+
 def screenshot():
     window, area, _ = view3d()
     OUTPUT.parent.mkdir(parents=True, exist_ok=True)
-    with bpy.context.temp_override(window=window, area=area):
-        bpy.ops.screen.screenshot(filepath=str(OUTPUT))
+    xvfb_screen = os.environ.get("SPHEREMESH_XVFB_SCREEN")
+    if xvfb_screen:  # Blender 4.x reads a black front buffer back from Mesa on Xvfb
+        xwd_to_png.write_png(OUTPUT, xwd_to_png.read_xwd(xvfb_screen))
+    else:
+        with bpy.context.temp_override(window=window, area=area):
+            bpy.ops.screen.screenshot(filepath=str(OUTPUT))
     print(f"addon_panel_screenshot: wrote {OUTPUT}")
     bpy.ops.wm.quit_blender()
 
 
 bpy.context.preferences.view.show_splash = False  # read after start-up scripts have run
+if ARGUMENTS.extension:
+    run_installed.install_extension(bpy, ARGUMENTS.extension.resolve(), pathlib.Path(tempfile.mkdtemp()))
+    show_addon_preferences()
 rigged_elephant()
 bpy.app.timers.register(open_sidebar, first_interval=1.0)
 # The pointer first, so that the sidebar is the active region when the wheel steps arrive;
