@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what the build, the tests and the add-on need (run as root on Debian 12): Debian's
-# packages, then the PyPI tools of the build and the official Blenders (cached venvs), then the
-# Debian roots of the test matrix (cached debootstrap roots). Each step is skipped when what it
-# makes is there already, so a second run costs a few seconds and needs no network.
+# packages, then the PyPI tools of the build and the official Blenders (cached venvs), the Debian
+# sources the wheels are built from, and the Debian roots of the test matrix (debootstrap). Each
+# step is skipped when what it makes is there already, so a second run costs a few seconds and
+# needs no network.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PACKAGES=(
@@ -30,7 +31,9 @@ bash tools/cached_venv.sh $(cat tools/build_requirements.txt) >/dev/null
 grep -E '^bpy==' tools/official_blenders.txt | while read -r blender; do
   bash tools/cached_venv.sh "$blender" </dev/null >/dev/null
 done
+# The sources of what the portable wheel build links in (SuiteSparse, Eigen, LLVM's OpenMP).
+bash tools/fetch_debian_sources.sh >/dev/null
 grep -vE '^(#|$)' tools/debian_roots.txt | while read -r root _; do
   bash tools/debian_root.sh "$root" </dev/null >/dev/null
 done
-echo "install_dependencies: Debian packages, build tools, official Blenders and Debian roots ready"
+echo "install_dependencies: Debian packages, build tools, official Blenders, sources and Debian roots ready"

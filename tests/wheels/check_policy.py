@@ -1,5 +1,6 @@
 """Every wheel in the folder is tagged with the manylinux policy that `auditwheel show` finds it
-consistent with, and needs no shared library outside that policy.
+consistent with, needs no shared library outside that policy, and no newer glibc than official
+Blender itself.
 
     check_policy.py AUDITWHEEL_PYTHON WHEEL_DIR VERSION
 """
@@ -10,6 +11,7 @@ import subprocess
 import sys
 
 EXPECTED_PYTHON_TAGS = {"cp311", "cp313"}  # Blender 4.2-5.0 and 5.1+
+BLENDER_GLIBC = (2, 28)  # what official Linux builds of Blender 4.2+ need themselves
 
 
 def main(auditwheel_python, wheel_dir, version):
@@ -24,7 +26,10 @@ def main(auditwheel_python, wheel_dir, version):
         text = " ".join(shown.split())
         policy = re.search(r'consistent with the following platform tag: "(manylinux_\d+_\d+_x86_64)"', text)
         assert policy, f"{wheel.name}: no manylinux policy in:\n{shown}"
-        assert wheel.name.endswith(f"-{policy.group(1)}.whl"), f"{wheel.name} is not tagged {policy.group(1)}"
+        platform_tags = wheel.name.removesuffix(".whl").split("-")[-1].split(".")
+        assert policy.group(1) in platform_tags, f"{wheel.name} is not tagged {policy.group(1)}"
+        glibc = tuple(int(part) for part in policy.group(1).split("_")[1:3])
+        assert glibc <= BLENDER_GLIBC, f"{wheel.name} needs glibc {glibc}, more than Blender's {BLENDER_GLIBC}"
         assert "external shared libraries" not in text, f"{wheel.name} needs libraries it does not bundle:\n{shown}"
         print(f"check_policy: {wheel.name}: {policy.group(1)}")
 
