@@ -20,6 +20,7 @@ endfunction()
 # build-tools venv.
 file(STRINGS ${PROJECT_SOURCE_DIR}/tools/build_requirements.txt SPHEREMESH_BUILD_REQUIREMENTS)
 spheremesh_cached_folder(SPHEREMESH_BUILD_VENV ${PROJECT_SOURCE_DIR}/tools/cached_venv.sh ${SPHEREMESH_BUILD_REQUIREMENTS})
+set(SPHEREMESH_BUILD_VENV ${SPHEREMESH_BUILD_VENV} PARENT_SCOPE)  # tests/ checks the wheels with it
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3.11)
   set(Python_EXECUTABLE /usr/bin/python3.11)
 endif()

@@ -5,7 +5,7 @@ set(SPHEREMESH_NATIVE_DIR ${CMAKE_CURRENT_LIST_DIR})
 # Everything the Python module needs: no file formats, no OpenMesh.
 set(SPHEREMESH_ENGINE_SOURCES
     aabb_tree.cpp approximation.cpp approximation_error.cpp boundary_mesh.cpp
-    collapse_hierarchy.cpp decimation.cpp deformation.cpp directional_width.cpp
+    collapse_hierarchy.cpp cpu_features.cpp decimation.cpp deformation.cpp directional_width.cpp
     hierarchy_file.cpp hierarchy_refit.cpp leaf_kernels_avx2.cpp leaf_kernels_avx512.cpp
     leaf_kernels_baseline.cpp level_refinement.cpp mesh_adjacency.cpp mesh_preparation.cpp
     skinning_weights.cpp sphere_fit.cpp sphere_mesh.cpp sphere_mesh_distance.cpp
@@ -26,8 +26,10 @@ function(spheremesh_set_kernel_options)
     set_source_files_properties(${src}/supernodal_solve_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
     # The leaf kernels without FMA: the same bits as the baseline build (src/leaf_kernels.h).
     set_source_files_properties(${src}/leaf_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+    # Clang 18 and 19 also want -mevex512 for 512-bit vectors (what Eigen's AVX-512 packets are).
+    set(evex512 "$<$<AND:$<CXX_COMPILER_ID:Clang>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,18>>:-mevex512>")
     set_source_files_properties(${src}/leaf_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                                "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma;-ffp-contract=off")
+                                "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma;-ffp-contract=off;${evex512}")
   endif()
   # -Wno-psabi: the fit lanes (32-byte vectors) pass between functions private to the file,
   # where the ABI note GCC gives for them without AVX does not matter.

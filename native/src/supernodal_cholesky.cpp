@@ -4,6 +4,7 @@
 
 #include <Eigen/CholmodSupport>
 
+#include "cpu_features.h"
 #include "spheremesh/errors.h"
 #include "supernodal_solve_kernel.h"
 
@@ -51,7 +52,7 @@ namespace {
 // AVX2 + FMA when both the build and the processor have them, else the baseline kernel.
 SupernodalSolveKernel pick_solve_kernel() {
 #if defined(__x86_64__) || defined(__i386__)
-  if (avx2_kernel::built && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+  if (avx2_kernel::built && cpu_features().avx2 && cpu_features().fma)
     return &avx2_kernel::solve_permuted;
 #endif
   return &baseline_kernel::solve_permuted;

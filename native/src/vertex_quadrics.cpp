@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "cpu_features.h"
 #include "leaf_kernels.h"
 #include "spheremesh/mesh_adjacency.h"
 
@@ -70,11 +71,8 @@ const double* width_direction_table() { return width_directions()[0].data(); }
 std::vector<const LeafKernels*> runnable_leaf_kernels() {
   std::vector<const LeafKernels*> builds = {&baseline_kernel::leaf_kernels};
 #if defined(__x86_64__) || defined(__i386__)
-  if (avx2_kernel::leaf_kernels_built && __builtin_cpu_supports("avx2")) builds.push_back(&avx2_kernel::leaf_kernels);
-  if (avx512_kernel::leaf_kernels_built && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw")) {
-    builds.push_back(&avx512_kernel::leaf_kernels);
-  }
+  if (avx2_kernel::leaf_kernels_built && cpu_features().avx2) builds.push_back(&avx2_kernel::leaf_kernels);
+  if (avx512_kernel::leaf_kernels_built && cpu_features().avx512) builds.push_back(&avx512_kernel::leaf_kernels);
 #endif
   return builds;
 }
