@@ -126,7 +126,7 @@ SkinningSystem skinning_system(const TriangleMesh& mesh, const SphereMeshLevel& 
   const Eigen::VectorXd screened_mass = lumped_mass(mesh) / (diffusion_length * diffusion_length);
   SkinningSystem system;
   system.matrix = cotangent_laplacian(mesh);
-  system.matrix.diagonal() += screened_mass;
+  system.matrix += screened_mass.asDiagonal();  // inserts the diagonal entries L may lack
   const std::vector<int> closest = closest_control_primitives(mesh.vertices, level);
   system.right_sides.setZero(mesh.vertices.rows(), control_primitive_count(level.sphere_mesh));
   for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) system.right_sides(i, closest[i]) = screened_mass[i];

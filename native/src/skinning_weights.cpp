@@ -237,8 +237,11 @@ Eigen::SparseMatrix<double> cotangent_laplacian(const TriangleMesh& mesh) {
 
 Eigen::VectorXd lumped_mass(const TriangleMesh& mesh) {
   const Eigen::VectorXd mass = vertex_areas(mesh);
-  // Floor relative to the mean so that isolated or zero-area vertices keep the system definite.
-  const double floor = 1e-8 * std::max(mass.mean(), std::numeric_limits<double>::min());
+  // Floor relative to the mean so that isolated or zero-area vertices keep the system definite;
+  // a mesh with no area at all (a line) takes the square of its extent instead.
+  const double mean = mass.mean(), extent = bounding_box_diagonal(mesh.vertices);
+  const double reference = mean > 0 ? mean : extent * extent;
+  const double floor = 1e-8 * std::max(reference, std::numeric_limits<double>::min());
   return mass.cwiseMax(floor);
 }
 
@@ -250,7 +253,9 @@ SkinningSolver::SkinningSolver(const TriangleMesh& mesh, double spread)
   const double lambda = 1.0 / (diffusion_length * diffusion_length);
   mass_ = lambda * lumped_mass(mesh);
   Eigen::SparseMatrix<double> system = cotangent_laplacian(mesh);
-  system.diagonal() += mass_;
+  // Added as a diagonal matrix, which inserts the diagonal entries L lacks (vertices of no
+  // triangle, or of slivers only); writing through system.diagonal() would write outside L.
+  system += mass_.asDiagonal();
   factorization_ = std::make_unique<Factorization>(system);
 }
 

@@ -40,6 +40,42 @@ void expect_partition_of_unity(const SkinningWeights& w) {
     EXPECT_NEAR(w.weights.row(i).sum(), 1.0, 1e-9) << "vertex " << i;
 }
 
+// The rig's mesh and level with `extra` vertices added in sphere 0's region and
+// `extra_triangles` (indices into the grown vertex list) added to the mesh.
+struct GrownRig {
+  TriangleMesh mesh;
+  SphereMeshLevel level;
+};
+
+GrownRig with_extra_vertices(const Rig& rig, const std::vector<Eigen::Vector3d>& extra,
+                             const std::vector<Eigen::Vector3i>& extra_triangles) {
+  GrownRig grown{rig.hierarchy.mesh, rig.level};
+  const Eigen::Index n = grown.mesh.vertices.rows(), m = grown.mesh.triangles.rows();
+  grown.mesh.vertices.conservativeResize(n + static_cast<Eigen::Index>(extra.size()), 3);
+  for (size_t k = 0; k < extra.size(); ++k) grown.mesh.vertices.row(n + k) = extra[k].transpose();
+  grown.mesh.triangles.conservativeResize(m + static_cast<Eigen::Index>(extra_triangles.size()), 3);
+  for (size_t k = 0; k < extra_triangles.size(); ++k)
+    grown.mesh.triangles.row(m + k) = extra_triangles[k].transpose();
+  grown.level.vertex_sphere.resize(grown.mesh.vertices.rows(), 0);
+  return grown;
+}
+
+// Vertices without area have only their screening term in the system, on its diagonal: each
+// gets weight 1 on its closest primitive, and the rest of the mesh keeps its weights.
+void expect_extra_vertices_held_rigidly(const Rig& rig, const GrownRig& grown) {
+  const Vertices& vertices = rig.hierarchy.mesh.vertices;
+  const SkinningWeights reference = SkinningSolver(rig.hierarchy.mesh).weights(rig.level, vertices, 4);
+  const SkinningWeights w = SkinningSolver(grown.mesh).weights(grown.level, grown.mesh.vertices, 4);
+  expect_partition_of_unity(w);
+  const std::vector<int> closest = closest_control_primitives(grown.mesh.vertices, grown.level);
+  for (Eigen::Index i = vertices.rows(); i < grown.mesh.vertices.rows(); ++i) {
+    EXPECT_EQ(w.primitives(i, 0), closest[i]) << "vertex " << i;
+    EXPECT_EQ(w.weights(i, 0), 1.0) << "vertex " << i;
+  }
+  EXPECT_EQ(w.primitives.topRows(vertices.rows()), reference.primitives);
+  EXPECT_LT((w.weights.topRows(vertices.rows()) - reference.weights).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 }  // namespace
 
 // Linear blend skinning is only an affine combination when every vertex's weights sum to 1;
@@ -153,4 +189,45 @@ TEST(SkinningWeights, RejectsBadInput) {
   SphereMeshLevel broken = rig.level;
   broken.vertex_sphere[0] = 1000;
   EXPECT_THROW(solver.weights(broken, rig.hierarchy.mesh.vertices, 4), InputError);
+}
+
+// A vertex no triangle uses has no row in the Laplacian: adding the mass through the matrix's
+// diagonal view wrote before its storage (a heap overflow) instead of failing or coping.
+TEST(SkinningWeights, UnreferencedVertexIsHeldByItsClosestPrimitive) {
+  const Rig rig = tube_rig(10);
+  expect_extra_vertices_held_rigidly(rig, with_extra_vertices(rig, {{3.0, 0.0, 0.0}}, {}));
+}
+
+// prepare_mesh keeps zero-area triangles; the Laplacian leaves them out, so vertices of slivers
+// only have no row either (the same overflow).
+TEST(SkinningWeights, VerticesOfASliverOnlyAreHeldByTheirClosestPrimitive) {
+  const Rig rig = tube_rig(10);
+  const Eigen::Index n = rig.hierarchy.mesh.vertices.rows();
+  const Eigen::Vector3d corner = rig.hierarchy.mesh.vertices.row(0).transpose();
+  const GrownRig grown = with_extra_vertices(
+      rig, {corner + Eigen::Vector3d(0.5, 0, 0), corner + Eigen::Vector3d(1.0, 0, 0)},
+      {{0, static_cast<int>(n), static_cast<int>(n + 1)}});
+  expect_extra_vertices_held_rigidly(rig, grown);
+}
+
+// Four collinear points under two zero-area triangles approximate fine, and the add-on's
+// build_rig then crashed in the solver (no Laplacian entry at all): every level must rig, each
+// vertex held by its closest primitive alone.
+TEST(SkinningWeights, CollinearMeshRigsEveryLevelRigidly) {
+  TriangleMesh line;
+  line.vertices.resize(4, 3);
+  line.vertices << 0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0;
+  line.triangles.resize(2, 3);
+  line.triangles << 0, 1, 2, 1, 2, 3;
+  const CollapseHierarchy hierarchy = test::whole_hierarchy(line);
+  const SkinningSolver solver(hierarchy.mesh);
+  for (int spheres = hierarchy.min_spheres(); spheres <= hierarchy.leaf_count; ++spheres) {
+    const SphereMeshLevel level = extract_level(hierarchy, spheres);
+    const SkinningWeights w = solver.weights(level, hierarchy.mesh.vertices, 4);
+    const std::vector<int> closest = closest_control_primitives(hierarchy.mesh.vertices, level);
+    for (Eigen::Index i = 0; i < 4; ++i) {
+      EXPECT_EQ(w.primitives(i, 0), closest[i]) << spheres << " spheres, vertex " << i;
+      EXPECT_EQ(w.weights(i, 0), 1.0) << spheres << " spheres, vertex " << i;
+    }
+  }
 }

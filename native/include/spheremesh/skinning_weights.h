@@ -35,8 +35,9 @@ std::vector<int> closest_control_primitives(const Vertices& vertices,
 Eigen::SparseMatrix<double> cotangent_laplacian(const TriangleMesh& mesh);
 
 /// Lumped (barycentric) mass: a third of the area of each incident triangle, #V entries, in
-/// squared input units. Vertices with no area get a tiny positive floor so that L + lambda M
-/// stays positive definite.
+/// squared input units. Vertices with no area (of no triangle, or of slivers only) get a tiny
+/// positive floor, 1e-8 of the mean (of the squared bbox diagonal when the mesh has no area),
+/// so that L + lambda M stays positive definite.
 Eigen::VectorXd lumped_mass(const TriangleMesh& mesh);
 
 /// Sparse skinning weights: row i lists vertex i's strongest influences, strongest first.
@@ -58,8 +59,10 @@ constexpr double kDefaultSpread = 0.02;
 class SkinningSolver {
  public:
   /// `mesh`: #V x 3 vertices (any units), #F x 3 triangles. Several connected components are
-  /// fine (each must own primitives for its weights to be meaningful). Throws InputError on an
-  /// invalid mesh, a mesh without triangles, or a spread that is not finite and positive.
+  /// fine (each must own primitives for its weights to be meaningful), and so are vertices
+  /// that carry no area: a mesh without area (collinear) gives each vertex weight 1 on its
+  /// closest primitive. Throws InputError on an invalid mesh, a mesh without triangles, or a
+  /// spread that is not finite and positive.
   explicit SkinningSolver(const TriangleMesh& mesh, double spread = kDefaultSpread);
   ~SkinningSolver();
   SkinningSolver(SkinningSolver&&) noexcept;
