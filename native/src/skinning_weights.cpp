@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -80,12 +81,7 @@ void check_level(const SphereMeshLevel& level, Eigen::Index vertex_count) {
       throw InputError("skinning: a vertex's sphere index " + std::to_string(s) +
                        " is outside the level's " + std::to_string(sphere_count) + " spheres");
   }
-  const auto check_indices = [&](const auto& simplices, const char* what) {
-    if (simplices.size() > 0 && (simplices.minCoeff() < 0 || simplices.maxCoeff() >= sphere_count))
-      throw InputError(std::string("skinning: a level ") + what + " indexes a missing sphere");
-  };
-  check_indices(level.sphere_mesh.edges, "edge");
-  check_indices(level.sphere_mesh.triangles, "triangle");
+  validate_sphere_mesh(level.sphere_mesh);
 }
 
 // Signed distance from x to control primitive j's exact geometry (SPEC §1), negative inside.
@@ -103,11 +99,24 @@ double primitive_distance(const SphereMesh& sphere_mesh, int primitive, const Ei
       .signed_distance;
 }
 
-void check_solver_mesh(const TriangleMesh& mesh, double spread) {
+// lambda M of the solver's system, lambda = 1 / (spread * bbd)^2, once mesh and spread are checked.
+Eigen::VectorXd screened_mass(const TriangleMesh& mesh, double spread) {
   validate_mesh(mesh);
   if (mesh.triangles.rows() == 0) throw InputError("skinning: the mesh has no triangles");
   if (!(std::isfinite(spread) && spread > 0))
     throw InputError("skinning: spread must be finite and positive, got " + std::to_string(spread));
+  const double diagonal = bounding_box_diagonal(mesh.vertices);
+  const double diffusion_length = spread * diagonal;
+  const double lambda = 1.0 / (diffusion_length * diffusion_length);
+  Eigen::VectorXd mass = lambda * lumped_mass(mesh);
+  // A mesh of one point makes lambda infinite; squared lengths of a huge one overflow.
+  if (!mass.allFinite()) {
+    std::ostringstream message;
+    message << "skinning: the mesh is too small or too large for double precision "
+               "(bounding-box diagonal " << diagonal << ")";
+    throw InputError(message.str());
+  }
+  return mass;
 }
 
 // Keeps each row's `k` largest weights, sorted, in row-major buffers (rows: vertices in the
@@ -247,11 +256,7 @@ Eigen::VectorXd lumped_mass(const TriangleMesh& mesh) {
 
 SkinningSolver::SkinningSolver(const TriangleMesh& mesh, double spread)
     : spread_(spread) {
-  check_solver_mesh(mesh, spread);
-  const double diffusion_length = spread * std::max(bounding_box_diagonal(mesh.vertices),
-                                                    std::numeric_limits<double>::min());
-  const double lambda = 1.0 / (diffusion_length * diffusion_length);
-  mass_ = lambda * lumped_mass(mesh);
+  mass_ = screened_mass(mesh, spread);
   Eigen::SparseMatrix<double> system = cotangent_laplacian(mesh);
   // Added as a diagonal matrix, which inserts the diagonal entries L lacks (vertices of no
   // triangle, or of slivers only); writing through system.diagonal() would write outside L.
@@ -269,6 +274,9 @@ Eigen::MatrixXd SkinningSolver::solve_indicators(const std::vector<int>& closest
   if (static_cast<Eigen::Index>(closest_primitive.size()) != n)
     throw InputError("skinning: expected one primitive per vertex (" + std::to_string(n) +
                      "), got " + std::to_string(closest_primitive.size()));
+  if (primitive_count < 0)
+    throw InputError("skinning: primitive_count must be >= 0, got " +
+                     std::to_string(primitive_count));
   RowMajorBlock right_side = RowMajorBlock::Zero(n, primitive_count);
   for (Eigen::Index i = 0; i < n; ++i) {
     const int j = closest_primitive[i];

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "input_error_message.h"
 #include "skinning_test_shapes.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/skinning_weights.h"
@@ -230,4 +231,36 @@ TEST(SkinningWeights, CollinearMeshRigsEveryLevelRigidly) {
       EXPECT_EQ(w.weights(i, 0), 1.0) << spheres << " spheres, vertex " << i;
     }
   }
+}
+
+// A mesh of one point has no diffusion length (lambda infinite), and a mesh beyond 1e77 has
+// triangle areas that overflow: both gave NaN weights (or a crash) instead of an error.
+TEST(SkinningWeights, RejectsMeshesTooSmallOrLargeForDoubles) {
+  TriangleMesh point;
+  point.vertices = Vertices::Ones(3, 3);
+  point.triangles.resize(1, 3);
+  point.triangles << 0, 1, 2;
+  EXPECT_NE(test::input_error_message([&] { SkinningSolver solver(point); })
+                .find("too small or too large for double precision (bounding-box diagonal 0)"),
+            std::string::npos);
+  TriangleMesh huge = tube_rig(10).hierarchy.mesh;
+  huge.vertices *= 1e150;
+  EXPECT_NE(test::input_error_message([&] { SkinningSolver solver(huge); })
+                .find("too small or too large for double precision"),
+            std::string::npos);
+}
+
+// A level's simplices index the spheres the distance code reads: an index out of range is
+// named, and solve_indicators refuses a negative column count before it allocates.
+TEST(SkinningWeights, RejectsLevelSimplicesOutsideTheSpheresAndNegativeColumnCounts) {
+  const Rig rig = tube_rig(10);
+  const SkinningSolver solver(rig.hierarchy.mesh);
+  SphereMeshLevel broken = rig.level;
+  broken.sphere_mesh.edges.resize(1, 2);
+  broken.sphere_mesh.edges << 0, 12;
+  EXPECT_EQ(test::input_error_message([&] { solver.weights(broken, rig.hierarchy.mesh.vertices); }),
+            "edge 0 refers to sphere 12 but there are 10");
+  const std::vector<int> closest(rig.hierarchy.mesh.vertices.rows(), 0);
+  EXPECT_EQ(test::input_error_message([&] { solver.solve_indicators(closest, -1); }),
+            "skinning: primitive_count must be >= 0, got -1");
 }

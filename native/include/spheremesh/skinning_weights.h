@@ -26,7 +26,8 @@ int control_primitive_count(const SphereMesh& sphere_mesh);
 /// incident to that sphere. Ties (within 1e-9 of the bbox diagonal) go to the sphere, then to
 /// edges before triangles, so a sphere owns the joint and cap zones around it and an edge or
 /// triangle the span between its spheres. `vertices` (#V x 3) is the shape the level was fitted to. #V entries.
-/// Throws InputError when vertex_sphere's size differs from #V or indexes outside the level.
+/// Throws InputError when vertex_sphere's size differs from #V or indexes outside the level, or
+/// the level's sphere-mesh is invalid (validate_sphere_mesh).
 std::vector<int> closest_control_primitives(const Vertices& vertices,
                                             const SphereMeshLevel& level);
 
@@ -61,7 +62,8 @@ class SkinningSolver {
   /// `mesh`: #V x 3 vertices (any units), #F x 3 triangles. Several connected components are
   /// fine (each must own primitives for its weights to be meaningful), and so are vertices
   /// that carry no area: a mesh without area (collinear) gives each vertex weight 1 on its
-  /// closest primitive. Throws InputError on an invalid mesh, a mesh without triangles, or a
+  /// closest primitive. Throws InputError on an invalid mesh, a mesh without triangles, one
+  /// too small or large for doubles (a single point, or coordinates beyond about 1e77), or a
   /// spread that is not finite and positive.
   explicit SkinningSolver(const TriangleMesh& mesh, double spread = kDefaultSpread);
   ~SkinningSolver();
@@ -74,14 +76,15 @@ class SkinningSolver {
   /// Weights of every control primitive of `level` (numbered as in control_primitive_count),
   /// each vertex's `max_influences` strongest kept and renormalised; 0 keeps all (K = #P).
   /// `vertices` is the shape the level was fitted to, used only to pick each vertex's closest
-  /// primitive (the diffusion uses the factored mesh). Throws InputError on mismatched sizes
-  /// or a negative max_influences.
+  /// primitive (the diffusion uses the factored mesh). Throws InputError on mismatched sizes,
+  /// an invalid sphere-mesh (validate_sphere_mesh) or a negative max_influences.
   SkinningWeights weights(const SphereMeshLevel& level, const Vertices& vertices,
                           int max_influences = 4) const;
 
   /// The full weight fields from a given assignment: column j solves the system for the
   /// indicator of {i : closest_primitive[i] == j}. #V x primitive_count, column-major,
   /// unclamped (tiny negatives from obtuse triangles are left for the caller to clamp).
+  /// Throws InputError unless closest_primitive has #V entries in [0, primitive_count).
   Eigen::MatrixXd solve_indicators(const std::vector<int>& closest_primitive,
                                    int primitive_count) const;
 
