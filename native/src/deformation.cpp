@@ -1,5 +1,6 @@
 #include "spheremesh/deformation.h"
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -108,14 +109,28 @@ Affine triangle_affine(const SphereMesh& sphere_mesh, const SphereTransforms& tr
     const double rms = std::sqrt((points.leftCols<3>().colwise() - centroid).squaredNorm() / 3.0);
     points.col(3) = centroid + rms * normal;
   };
-  const Eigen::Vector3d rest_normal = unit_normal(rest.leftCols<3>());
-  Eigen::Vector3d moved_normal = unit_normal(moved.leftCols<3>());
-  if (moved_normal.isZero()) {  // collapsed onto a line: turn the rest normal with the spheres
-    const Eigen::Quaterniond turn = mean_rotation(
+  const auto turn = [&] {
+    return mean_rotation(
         mean_rotation(rotation_of(transforms, corners[0]), rotation_of(transforms, corners[1])),
         rotation_of(transforms, corners[2]));
-    moved_normal = turn * rest_normal;
+  };
+  const Eigen::Vector3d rest_centroid = rest.leftCols<3>().rowwise().mean();
+  const double rest_spread = (rest.leftCols<3>().colwise() - rest_centroid).squaredNorm();
+  if (!(rest_spread >= std::numeric_limits<double>::min())) {
+    // Three spheres at one point (to double precision): Umeyama would divide by their spread.
+    // The triangle moves like a sphere there, by its corners' mean rotation and scale.
+    const double scale = (transforms.scales[corners[0]] + transforms.scales[corners[1]] +
+                          transforms.scales[corners[2]]) / 3.0;
+    const Eigen::Matrix3d linear = scale * turn().toRotationMatrix();
+    Affine affine;
+    affine.leftCols<3>() = linear;
+    affine.col(3) = moved.leftCols<3>().rowwise().mean() - linear * rest_centroid;
+    return affine;
   }
+  const Eigen::Vector3d rest_normal = unit_normal(rest.leftCols<3>());
+  Eigen::Vector3d moved_normal = unit_normal(moved.leftCols<3>());
+  // Collapsed onto a line: turn the rest normal with the spheres.
+  if (moved_normal.isZero()) moved_normal = turn() * rest_normal;
   lift(rest, rest_normal);
   lift(moved, moved_normal);
   const Eigen::Matrix4d similarity = Eigen::umeyama(rest, moved, true);
@@ -137,6 +152,7 @@ PrimitiveTransforms primitive_transforms(const SphereMesh& sphere_mesh,
                                          const SphereTransforms& transforms) {
   const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
   const int edge_count = static_cast<int>(sphere_mesh.edges.rows());
+  validate_sphere_mesh(sphere_mesh);
   check_transforms(transforms, sphere_count);
   PrimitiveTransforms result(control_primitive_count(sphere_mesh), 12);
   const auto store = [&](int primitive, const Affine& affine) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "input_error_message.h"
 #include "skinning_test_shapes.h"
 #include "spheremesh/deformation.h"
 #include "spheremesh/errors.h"
@@ -112,4 +113,40 @@ TEST(Deformation, RejectsMismatchedTransforms) {
   const PrimitiveTransforms transforms =
       primitive_transforms(rig.level.sphere_mesh, SphereTransforms::identity(spheres));
   EXPECT_THROW(blend_skin(Vertices::Zero(3, 3), rig.weights, transforms), InputError);
+}
+
+// Edges and triangles index the spheres' transforms: an index out of range read (and wrote
+// into Blender) whatever lay beyond the arrays, or crashed, instead of being named.
+TEST(Deformation, RejectsSimplicesOutsideTheSpheres) {
+  SphereMesh sphere_mesh;
+  sphere_mesh.spheres.setZero(2, 4);
+  sphere_mesh.spheres(1, 0) = 1.0;
+  const SphereTransforms transforms = SphereTransforms::identity(2);
+  sphere_mesh.edges.resize(1, 2);
+  sphere_mesh.edges << 0, 7;
+  EXPECT_EQ(test::input_error_message([&] { primitive_transforms(sphere_mesh, transforms); }),
+            "edge 0 refers to sphere 7 but there are 2");
+  sphere_mesh.edges.resize(0, 2);
+  sphere_mesh.triangles.resize(1, 3);
+  sphere_mesh.triangles << 0, 1, -100000000;
+  EXPECT_EQ(test::input_error_message([&] { primitive_transforms(sphere_mesh, transforms); }),
+            "triangle 0 refers to sphere -100000000 but there are 2");
+}
+
+// A refit can pull a triangle's three spheres onto one point; Umeyama then divides by zero and
+// gave NaN, which blend_skin spread to every vertex the triangle weighs. It moves as a sphere.
+TEST(Deformation, TriangleOfCoincidentSpheresMovesLikeASphere) {
+  SphereMesh sphere_mesh;
+  sphere_mesh.spheres.setZero(3, 4);
+  sphere_mesh.spheres.leftCols<3>().rowwise() = Eigen::RowVector3d(1, 2, 3);
+  sphere_mesh.triangles.resize(1, 3);
+  sphere_mesh.triangles << 0, 1, 2;
+  const Eigen::Quaterniond rotation(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0, 1, 1).normalized()));
+  SphereTransforms transforms = SphereTransforms::identity(3);
+  transforms.translations.rowwise() = Eigen::RowVector3d(0.5, -1, 2);
+  transforms.rotations.rowwise() = Eigen::RowVector4d(rotation.w(), rotation.x(), rotation.y(), rotation.z());
+  transforms.scales.setConstant(1.5);
+  const PrimitiveTransforms result = primitive_transforms(sphere_mesh, transforms);
+  ASSERT_TRUE(result.allFinite());
+  EXPECT_LT((result.row(3) - result.row(0)).cwiseAbs().maxCoeff(), 1e-12);
 }

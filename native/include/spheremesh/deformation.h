@@ -29,10 +29,12 @@ using PrimitiveTransforms = Eigen::Matrix<double, Eigen::Dynamic, 12, Eigen::Row
 ///    centres, turned by the mean of the two spheres' rotations followed by the least rotation
 ///    onto the new axis, and scaled across the axis by the mean of the two sphere scales;
 ///  - a triangle: the best similarity (Umeyama) from its three rest centres, plus a point off
-///    its plane along the normal, to their transformed images.
+///    its plane along the normal, to their transformed images; a triangle whose three centres
+///    coincide moves like a sphere, by their mean rotation and scale.
 /// A rigid motion applied to every sphere alike gives every primitive that motion.
 /// Rotations need not be normalised (they are); scales must be finite and positive.
-/// Throws InputError when an array's row count differs from #S or a value is not finite.
+/// Throws InputError when the sphere-mesh is invalid (validate_sphere_mesh: an index out of
+/// range, a repeated sphere, ...), an array's row count differs from #S or a value is not finite.
 PrimitiveTransforms primitive_transforms(const SphereMesh& sphere_mesh,
                                          const SphereTransforms& transforms);
 
