@@ -13,8 +13,9 @@ set(SPHEREMESH_ENGINE_SOURCES
     supernodal_solve_baseline.cpp surface_sampling.cpp triangle_mesh.cpp triangle_mesh_distance.cpp
     vertex_quadrics.cpp)
 list(TRANSFORM SPHEREMESH_ENGINE_SOURCES PREPEND ${SPHEREMESH_NATIVE_DIR}/src/)
-# Mesh files and the QEM baseline, through OpenMesh: the CLI and the tests only.
-set(SPHEREMESH_IO_SOURCES ${SPHEREMESH_NATIVE_DIR}/src/mesh_io.cpp ${SPHEREMESH_NATIVE_DIR}/src/qem_simplification.cpp)
+# Mesh files (our own readers, OpenMesh's writers) and the QEM baseline: the CLI and the tests only.
+set(SPHEREMESH_IO_SOURCES mesh_io.cpp qem_simplification.cpp io/mesh_reading.cpp io/off_reader.cpp)
+list(TRANSFORM SPHEREMESH_IO_SOURCES PREPEND ${SPHEREMESH_NATIVE_DIR}/src/)
 
 # The supernodal solve and the leaf kernels are compiled a second time for AVX2 (the leaf kernels
 # a third time for AVX-512), picked at run time (src/supernodal_solve_kernel.h,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "io/mesh_reading.h"
 #include "spheremesh/errors.h"
 
 namespace spheremesh {
@@ -30,11 +31,8 @@ void require_known_format(const std::string& path) {
   }
 }
 
-}  // namespace
-
-TriangleMesh read_mesh(const std::string& path) {
-  require_known_format(path);
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
+// The formats our own readers do not cover yet.
+TriangleMesh read_through_openmesh(const std::string& path) {
   PolyMesh poly;
   OpenMesh::IO::Options options;
   // OpenMesh prints its own complaints on std::cerr; what matters to us is the result.
@@ -62,6 +60,16 @@ TriangleMesh read_mesh(const std::string& path) {
   for (size_t t = 0; t < triangles.size(); ++t) mesh.triangles.row(t) = triangles[t].transpose();
   if (!mesh.vertices.allFinite()) throw InputError(path + ": vertex coordinates contain NaN or infinity");
   return mesh;
+}
+
+}  // namespace
+
+TriangleMesh read_mesh(const std::string& path) {
+  require_known_format(path);
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
+  const std::string extension = lowercase_extension(path);
+  if (extension == ".off") return io::read_off(path, io::read_file_bytes(path));
+  return read_through_openmesh(path);
 }
 
 void write_mesh(const std::string& path, const TriangleMesh& mesh) {

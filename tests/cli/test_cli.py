@@ -84,6 +84,17 @@ class Approximate(unittest.TestCase):
                 self.assertTrue(first_line.startswith("spheremesh: "), result.stderr)
                 self.assertIn(fragment, first_line)
 
+    def test_a_bad_mesh_file_is_one_line_naming_its_line(self):
+        # A face past the last vertex used to be dropped and the rest approximated (exit 0).
+        with tempfile.TemporaryDirectory() as folder:
+            path = pathlib.Path(folder) / "bad.off"
+            path.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n")
+            result = run("approximate", str(path), "--spheres", "5")
+            self.assertNotEqual(result.returncode, 0)
+            self.assertEqual(result.stdout, "")
+            self.assertEqual(result.stderr.splitlines(),
+                             [f"spheremesh: {path}:6: face 0: corner 3 is out of range: the vertices are 0 to 2"])
+
     def test_evaluate_reads_what_approximate_writes(self):
         with tempfile.TemporaryDirectory() as folder:
             out = pathlib.Path(folder) / "e.json"

@@ -1,10 +1,11 @@
-// Reading the formats of CONTRACT.md through OpenMesh: OFF, OBJ (with n-gons), PLY (ASCII and
-// binary), STL; and one-line errors naming the file.
+// Reading the formats of CONTRACT.md: OFF, OBJ (with n-gons), PLY (ASCII and binary), STL; and
+// one-line errors naming the file, the line or element, and the problem, for every bad file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "input_error_message.h"
 #include "mesh_fixtures.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/mesh_io.h"
@@ -21,6 +22,32 @@ std::string temporary(const std::string& name) {
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
+
+// A file whose reading must fail, and the message expected after "<path>".
+struct BadFile {
+  const char* name;
+  std::string contents;
+  std::string expected;
+};
+
+void expect_rejected(const std::vector<BadFile>& cases) {
+  for (const BadFile& bad : cases) {
+    const std::string path = temporary(bad.name);
+    write_file(path, bad.contents);
+    EXPECT_EQ(test::input_error_message([&] { read_mesh(path); }), path + bad.expected) << bad.name;
+    std::filesystem::remove(path);
+  }
+}
+
+TriangleMesh read_text(const std::string& name, const std::string& contents) {
+  const std::string path = temporary(name);
+  write_file(path, contents);
+  TriangleMesh mesh = read_mesh(path);
+  std::filesystem::remove(path);
+  return mesh;
+}
+
+const std::string kTriangleOff = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
 
 }  // namespace
 
@@ -97,4 +124,54 @@ TEST(MeshIo, ErrorsNameTheFile) {
   write_file(garbage, "this is not a mesh\n");
   EXPECT_NE(message_of(garbage).find(garbage), std::string::npos);
   std::filesystem::remove(garbage);
+}
+
+// Each case once crashed, hung, took gigabytes or lost data silently (OpenMesh's reader); now
+// each is one error naming the line.
+TEST(MeshIo, BadOffFilesAreErrorsNamingTheLine) {
+  expect_rejected({
+      // Used to read uninitialised counts.
+      {"counts_missing.off", "OFF\n", ": the file ends before the vertex and face counts"},
+      // Used to hang printing a warning per missing face.
+      {"many_faces.off", "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       ": the file ends after 1 of its 2000000000 faces"},
+      // Used to allocate 2e9 corners (over 8 GB) before finding the line short.
+      {"many_corners.off", kTriangleOff + "2000000000 0 1 2\n",
+       ":6: face 0 claims 2000000000 corners but its line holds 3 numbers"},
+      // Faces with bad indices used to be dropped and the rest approximated.
+      {"index_past_end.off", kTriangleOff + "3 0 1 3\n",
+       ":6: face 0: corner 3 is out of range: the vertices are 0 to 2"},
+      {"negative_index.off", kTriangleOff + "3 0 -1 2\n",
+       ":6: face 0: corner -1 is out of range: the vertices are 0 to 2"},
+      {"two_corners.off", kTriangleOff + "2 0 1\n", ":6: face 0: a face needs at least 3 corners, this one has 2"},
+      {"bad_corner.off", kTriangleOff + "3 0 1 two\n", ":6: corner 'two' is not a whole number"},
+      // Vertices with NaN, Inf or garbage used to vanish with their faces.
+      {"nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", ":4: coordinate 'nan' is not a finite number"},
+      {"inf.off", "OFF\n3 1 0\n0 0 0\n1 0 -inf\n0 1 0\n3 0 1 2\n", ":4: coordinate '-inf' is not a finite number"},
+      {"overflow.off", "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n",
+       ":4: coordinate '1e999' is not a finite number"},
+      {"garbage.off", "OFF\n3 1 0\n0 0 0\n1 0x 0\n0 1 0\n3 0 1 2\n", ":4: coordinate '0x' is not a number"},
+      {"short_vertex.off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", ":4: vertex 1 has fewer than 3 coordinates"},
+      {"few_vertices.off", "OFF\n3 1 0\n0 0 0\n", ": the file ends after 1 of its 3 vertices"},
+      {"negative_count.off", "OFF\n-3 1 0\n", ":2: vertex count -3 is out of range [0, 2147483647]"},
+      // Faces past the declared count would be lost.
+      {"extra_face.off", kTriangleOff + "3 0 1 2\n3 0 2 1\n", ":7: more data after the 3 vertices and 1 faces the header declares"},
+      {"four_d.off", "4OFF\n", ":1: '4OFF' files are not supported (only [ST][C][N]OFF)"},
+  });
+}
+
+// Counts on the keyword's line, comments, colours after the coordinates and a polygon (fanned).
+TEST(MeshIo, ReadsOffVariants) {
+  const TriangleMesh quad =
+      read_text("variants.off", "COFF 4 1 0 # a quad\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
+                                "1 1 0 0 0 255 255\n0 1 0 9 9 9 255\n\n4 0 1 2 3 1 0 0\n");
+  ASSERT_EQ(quad.triangles.rows(), 2);
+  EXPECT_EQ(quad.triangles.row(1), Eigen::RowVector3i(0, 2, 3));
+}
+
+// Coordinates are doubles: a mesh far from the origin keeps its detail (float32 kept 7 digits).
+TEST(MeshIo, CoordinatesKeepDoublePrecision) {
+  const TriangleMesh far = read_text("far.off", "OFF\n3 1 0\n10000000.25 0 0\n10000000.5 1 0\n10000000 0 1\n3 0 1 2\n");
+  EXPECT_EQ(far.vertices(0, 0), 10000000.25);
+  EXPECT_EQ(far.vertices(1, 0), 10000000.5);
 }
