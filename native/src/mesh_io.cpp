@@ -69,6 +69,7 @@ TriangleMesh read_mesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   const std::string extension = lowercase_extension(path);
   if (extension == ".off") return io::read_off(path, io::read_file_bytes(path));
+  if (extension == ".ply") return io::read_ply(path, io::read_file_bytes(path));
   return read_through_openmesh(path);
 }
 

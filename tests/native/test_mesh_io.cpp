@@ -2,7 +2,10 @@
 // one-line errors naming the file, the line or element, and the problem, for every bad file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 
 #include "input_error_message.h"
@@ -45,6 +48,15 @@ TriangleMesh read_text(const std::string& name, const std::string& contents) {
   TriangleMesh mesh = read_mesh(path);
   std::filesystem::remove(path);
   return mesh;
+}
+
+// Appends `value`'s bytes to `data`, reversed for a big-endian file.
+template <typename T>
+void append(std::string& data, T value, bool big_endian = false) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  if (big_endian) std::reverse(bytes, bytes + sizeof(T));
+  data.append(bytes, sizeof(T));
 }
 
 const std::string kTriangleOff = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
@@ -174,4 +186,77 @@ TEST(MeshIo, CoordinatesKeepDoublePrecision) {
   const TriangleMesh far = read_text("far.off", "OFF\n3 1 0\n10000000.25 0 0\n10000000.5 1 0\n10000000 0 1\n3 0 1 2\n");
   EXPECT_EQ(far.vertices(0, 0), 10000000.25);
   EXPECT_EQ(far.vertices(1, 0), 10000000.5);
+}
+
+const std::string kAsciiPlyHeader =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+const std::string kBinaryPlyHeader =
+    "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+
+// A binary PLY of one triangle whose second vertex has x = `x` and whose face is `corners`.
+std::string binary_ply(float x, std::vector<int> corners, int claimed_corners) {
+  std::string data = kBinaryPlyHeader;
+  for (const float value : {0.f, 0.f, 0.f, x, 0.f, 0.f, 0.f, 1.f, 0.f}) append(data, value);
+  append(data, claimed_corners);
+  for (const int corner : corners) append(data, corner);
+  return data;
+}
+
+TEST(MeshIo, BadPlyFilesAreErrorsNamingTheLineOrElement) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  expect_rejected({
+      // Used to segfault OpenMesh's reader.
+      {"property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", ":3: property before any element"},
+      // A binary header cut short used to hang.
+      {"cut_header.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n",
+       ": the header ends without end_header"},
+      {"cut_body.ply", kBinaryPlyHeader + std::string(20, '\0'), ": vertex 1: the file ends inside it"},
+      // A corner count is checked against the bytes left before anything is allocated.
+      {"many_corners.ply", binary_ply(1.f, {0, 1, 2}, 2000000000),
+       ": face 0: a list claims 2000000000 items but only 12 bytes are left in the file"},
+      // Bad corners and coordinates used to drop faces and vertices silently.
+      {"negative_index.ply", binary_ply(1.f, {0, -1, 2}, 3), ": face 0: corner -1 is out of range: the vertices are 0 to 2"},
+      {"nan.ply", binary_ply(nan, {0, 1, 2}, 3), ": vertex 1: coordinate nan is not a finite number"},
+      {"trailing.ply", binary_ply(1.f, {0, 1, 2, 0}, 3), ": 4 bytes after the last element the header declares"},
+      {"index_past_end_ascii.ply", kAsciiPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+       ":13: face 0: corner 3 is out of range: the vertices are 0 to 2"},
+      {"inf_ascii.ply", kAsciiPlyHeader + "0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n", ":11: coordinate 'inf' is not a finite number"},
+      {"short_line_ascii.ply", kAsciiPlyHeader + "0 0 0\n1 0\n0 1 0\n3 0 1 2\n",
+       ":11: vertex 1: fewer values on its line than it has properties"},
+      {"long_list_ascii.ply", kAsciiPlyHeader + "0 0 0\n1 0 0\n0 1 0\n200 0 1 2\n",
+       ":13: face 0: a list claims 200 items but its line holds 3 more"},
+      {"few_faces_ascii.ply", kAsciiPlyHeader + "0 0 0\n1 0 0\n0 1 0\n", ": the file ends after 0 of its 1 face elements"},
+      {"no_xyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n",
+       ":5: the vertex element lacks one of the properties x, y, z"},
+  });
+}
+
+// Doubles are read as doubles (OpenMesh stored float32), in either byte order; properties and
+// elements the mesh does not use are read past.
+TEST(MeshIo, ReadsDoublePrecisionPlyOfBothByteOrders) {
+  for (const bool big_endian : {false, true}) {
+    std::string data = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                       " 1.0\ncomment far from the origin\nelement vertex 3\nproperty double x\nproperty double y\n"
+                       "property double z\nproperty uchar red\nelement face 1\nproperty uchar flags\n"
+                       "property list uchar uint vertex_indices\nelement edge 1\nproperty int vertex1\n"
+                       "property int vertex2\nend_header\n";
+    for (const double x : {10000000.25, 10000000.5, 10000000.0}) {
+      append(data, x, big_endian);
+      append(data, x == 10000000.5 ? 1.0 : 0.0, big_endian);
+      append(data, x == 10000000.0 ? 1.0 : 0.0, big_endian);
+      append(data, std::uint8_t{255});
+    }
+    append(data, std::uint8_t{0});
+    append(data, std::uint8_t{3});
+    for (const std::uint32_t corner : {0u, 1u, 2u}) append(data, corner, big_endian);
+    append(data, 0, big_endian);
+    append(data, 1, big_endian);
+    const TriangleMesh far = read_text(big_endian ? "far_big.ply" : "far_little.ply", data);
+    ASSERT_EQ(far.vertices.rows(), 3);
+    EXPECT_EQ(far.vertices(0, 0), 10000000.25);
+    EXPECT_EQ(far.vertices(1, 0), 10000000.5);
+    EXPECT_EQ(far.triangles.row(0), Eigen::RowVector3i(0, 1, 2));
+  }
 }

@@ -22,6 +22,7 @@ class TextLines {
   /// Moves to the next line holding a token; false at the end of the text.
   bool next();
   const std::vector<std::string_view>& tokens() const { return tokens_; }
+  const std::string& path() const { return path_; }
   /// 1-based number of the current line.
   size_t line_number() const { return line_number_; }
   /// Byte offset just past the current line's end of line (where a binary PLY body starts).
