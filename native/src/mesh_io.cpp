@@ -70,6 +70,7 @@ TriangleMesh read_mesh(const std::string& path) {
   const std::string extension = lowercase_extension(path);
   if (extension == ".off") return io::read_off(path, io::read_file_bytes(path));
   if (extension == ".ply") return io::read_ply(path, io::read_file_bytes(path));
+  if (extension == ".stl") return io::read_stl(path, io::read_file_bytes(path));
   return read_through_openmesh(path);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -259,4 +260,49 @@ TEST(MeshIo, ReadsDoublePrecisionPlyOfBothByteOrders) {
     EXPECT_EQ(far.vertices(1, 0), 10000000.5);
     EXPECT_EQ(far.triangles.row(0), Eigen::RowVector3i(0, 1, 2));
   }
+}
+
+// A binary STL of the given triangles (9 floats each); the header begins with "solid", as some
+// exporters write it, to check the size decides and not the first word.
+std::string binary_stl(const std::vector<std::array<float, 9>>& triangles, std::uint32_t claimed) {
+  std::string data = "solid binary";
+  data.resize(80, ' ');
+  append(data, claimed);
+  for (const auto& corners : triangles) {
+    for (int n = 0; n < 3; ++n) append(data, 0.f);
+    for (const float value : corners) append(data, value);
+    append(data, std::uint16_t{0});
+  }
+  return data;
+}
+
+const std::string kAsciiStlFacet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+
+TEST(MeshIo, BadStlFilesAreErrorsNamingTheLineOrTriangle) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  expect_rejected({
+      {"nan_ascii.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 nan 0\n", ":4: coordinate 'nan' is not a finite number"},
+      {"two_corners.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid s\n",
+       ":7: a facet has 2 vertices, not 3"},
+      // Cut short: the facets after the cut would be lost.
+      {"cut.stl", "solid s\n" + kAsciiStlFacet, ": the file ends inside a solid (no endsolid)"},
+      {"unknown_word.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertx 0 0 0\n", ":4: unexpected 'vertx'"},
+      // A count the bytes cannot hold is an error, not a loop over 2e9 triangles.
+      {"many_triangles.stl", binary_stl({{0, 0, 0, 1, 0, 0, 0, 1, 0}}, 2000000000),
+       ": binary STL header claims 2000000000 triangles (100000000084 bytes) but the file holds 134 bytes"},
+      {"nan_binary.stl", binary_stl({{0, 0, 0, 1, 0, 0, 0, nan, 0}}, 1), ": triangle 0: coordinate nan is not a finite number"},
+      {"tiny.stl", "xyz", ": neither ASCII STL (solid, then facet) nor binary STL (3 bytes, fewer than the 84 of the header)"},
+  });
+}
+
+// STL stores corners by position: corners at one position (-0 and +0 alike) are one vertex.
+TEST(MeshIo, StlCornersAtOnePositionShareAVertex) {
+  const TriangleMesh binary =
+      read_text("square.stl", binary_stl({{0, 0, 0, 1, 0, 0, 1, 1, 0}, {-0.f, 0, 0, 1, 1, 0, 0, 1, 0}}, 2));
+  EXPECT_EQ(binary.vertices.rows(), 4);
+  EXPECT_EQ(binary.triangles.rows(), 2);
+  const TriangleMesh ascii = read_text("two_solids.stl", "solid a\n" + kAsciiStlFacet + "endsolid a\nsolid b\n" +
+                                                             kAsciiStlFacet + "endsolid b\n");
+  EXPECT_EQ(ascii.vertices.rows(), 3);
+  EXPECT_EQ(ascii.triangles.rows(), 2);
 }
