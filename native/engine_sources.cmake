@@ -15,7 +15,7 @@ set(SPHEREMESH_ENGINE_SOURCES
 list(TRANSFORM SPHEREMESH_ENGINE_SOURCES PREPEND ${SPHEREMESH_NATIVE_DIR}/src/)
 # Mesh files (our own readers, OpenMesh's writers) and the QEM baseline: the CLI and the tests only.
 set(SPHEREMESH_IO_SOURCES mesh_io.cpp qem_simplification.cpp io/mesh_reading.cpp io/off_reader.cpp
-    io/ply_reader.cpp io/stl_reader.cpp)
+    io/ply_reader.cpp io/stl_reader.cpp io/obj_reader.cpp)
 list(TRANSFORM SPHEREMESH_IO_SOURCES PREPEND ${SPHEREMESH_NATIVE_DIR}/src/)
 
 # The supernodal solve and the leaf kernels are compiled a second time for AVX2 (the leaf kernels

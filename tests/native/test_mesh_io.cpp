@@ -109,8 +109,8 @@ TEST(MeshIo, ReadsBinaryPly) {
   std::filesystem::remove(path);
 }
 
-// A mesh with a non-manifold edge: OpenMesh cannot insert the third face as it is; it is kept
-// (with split corners, which preparation welds back) rather than silently lost.
+// A mesh with a non-manifold edge: the third face is kept as it is (OpenMesh's reader used to
+// split its corners) for preparation to find, rather than silently lost.
 TEST(MeshIo, NonManifoldFacesAreKept) {
   const std::string path = temporary("nonmanifold.off");
   write_file(path, "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 0 3 1\n3 0 1 4\n");
@@ -305,4 +305,34 @@ TEST(MeshIo, StlCornersAtOnePositionShareAVertex) {
                                                              kAsciiStlFacet + "endsolid b\n");
   EXPECT_EQ(ascii.vertices.rows(), 3);
   EXPECT_EQ(ascii.triangles.rows(), 2);
+}
+
+const std::string kObjVertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+TEST(MeshIo, BadObjFilesAreErrorsNamingTheLine) {
+  expect_rejected({
+      // Faces with bad indices used to be dropped and the rest approximated.
+      {"past_end.obj", kObjVertices + "f 1 2 4\n", ":4: corner 4 is out of range: the file has 3 vertices before this line"},
+      {"zero.obj", kObjVertices + "f 0 1 2\n", ":4: corner 0 is out of range: the file has 3 vertices before this line"},
+      {"relative.obj", kObjVertices + "f -1 -2 -4\n", ":4: corner -4 is out of range: the file has 3 vertices before this line"},
+      {"bad_corner.obj", kObjVertices + "f a/1 2 3\n", ":4: corner 'a' is not a whole number"},
+      {"two_corners.obj", kObjVertices + "f 1 2\n", ":4: a face needs at least 3 corners, this one has 2"},
+      // Vertices with NaN or garbage used to vanish with their faces.
+      {"nan.obj", "v 0 0 0\nv 0 nan 0\nv 0 1 0\nf 1 2 3\n", ":2: coordinate 'nan' is not a finite number"},
+      {"comma.obj", "v 0 0 0\nv 0 1,5 0\nv 0 1 0\nf 1 2 3\n", ":2: coordinate '1,5' is not a number"},
+      {"short_vertex.obj", "v 0 0 0\nv 1 0\n", ":2: expected 'v x y z'"},
+      {"no_face.obj", kObjVertices, ": the file holds no triangle"},
+  });
+}
+
+// Corners with texture and normal indices, negative (relative) corners, comments, and the lines
+// that are not surface (vt, vn, g, usemtl, l) passed over.
+TEST(MeshIo, ReadsObjCornerForms) {
+  const TriangleMesh mesh =
+      read_text("forms.obj", "# two triangles\nmtllib a.mtl\nv 0 0 0\nv 1 0 0 1.0\nv 1 1 0 0.5 0.5 0.5\n"
+                             "v 0 1 0\nvt 0 0\nvn 0 0 1\ng quad\nusemtl red\nf 1/1/1 2//1 3/1\n"
+                             "f -4 -2 -1 # relative\nl 1 2\n");
+  ASSERT_EQ(mesh.triangles.rows(), 2);
+  EXPECT_EQ(mesh.triangles.row(0), Eigen::RowVector3i(0, 1, 2));
+  EXPECT_EQ(mesh.triangles.row(1), Eigen::RowVector3i(0, 2, 3));
 }
