@@ -336,3 +336,28 @@ TEST(MeshIo, ReadsObjCornerForms) {
   EXPECT_EQ(mesh.triangles.row(0), Eigen::RowVector3i(0, 1, 2));
   EXPECT_EQ(mesh.triangles.row(1), Eigen::RowVector3i(0, 2, 3));
 }
+
+// A file cut anywhere (a download or a copy broken off) is read or rejected with an InputError:
+// never a crash, a hang or another exception. Every prefix of one good file per format.
+TEST(MeshIo, EveryTruncationIsReadOrAnInputError) {
+  const std::vector<std::pair<const char*, std::string>> files = {
+      {"cut.off", kTriangleOff + "3 0 1 2\n"},
+      {"cut_ascii.ply", kAsciiPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      {"cut_binary.ply", binary_ply(1.f, {0, 1, 2}, 3)},
+      {"cut_ascii.stl", "solid s\n" + kAsciiStlFacet + "endsolid s\n"},
+      {"cut_binary.stl", binary_stl({{0, 0, 0, 1, 0, 0, 0, 1, 0}}, 1)},
+      {"cut.obj", kObjVertices + "f 1 2 3\n"},
+  };
+  for (const auto& [name, contents] : files) {
+    const std::string path = temporary(name);
+    for (size_t length = 0; length <= contents.size(); ++length) {
+      write_file(path, contents.substr(0, length));
+      try {
+        read_mesh(path);
+      } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()).rfind(path, 0), 0u) << name << " cut at " << length;
+      }
+    }
+    std::filesystem::remove(path);
+  }
+}
