@@ -2,7 +2,7 @@
 include(engine_sources.cmake)
 add_library(spheremesh_core STATIC ${SPHEREMESH_ENGINE_SOURCES} ${SPHEREMESH_IO_SOURCES})
 target_include_directories(spheremesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(spheremesh_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json)
+target_link_libraries(spheremesh_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE OpenMeshCore OpenMeshTools)
 target_compile_definitions(spheremesh_core PRIVATE _USE_MATH_DEFINES)
 # -fopenmp-simd: the width intervals' min/max loops vectorise without -ffast-math.
 target_compile_options(spheremesh_core PRIVATE -Wall -Wextra -fopenmp-simd)
@@ -21,6 +21,6 @@ target_link_libraries(spheremesh_core PRIVATE ${CHOLMOD_LIBRARY})
 # The command-line tool, written to build/spheremesh as CONTRACT.md fixes.
 file(GLOB SPHEREMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(spheremesh ${SPHEREMESH_CLI_SOURCES})
-target_link_libraries(spheremesh PRIVATE spheremesh_core OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json)
+target_link_libraries(spheremesh PRIVATE spheremesh_core OpenMeshCore OpenMeshTools)
 target_compile_options(spheremesh PRIVATE -Wall -Wextra)
 set_target_properties(spheremesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <sstream>
 
 #include "command_line.h"
 #include "commands.h"
@@ -80,11 +79,10 @@ int run_approximate(int argc, char** argv) {
     const double total_ms = milliseconds_since(start);
     const auto& sm = result.level.sphere_mesh;
 
-    std::ostringstream extra;
-    extra << "\"parameters\": {\"spheres\": " << spheres << ", \"sigma\": " << options.sigma
-          << ", \"enrich\": " << options.enrichment << ", \"refine\": " << refinement.iterations
-          << ", \"peak_weight\": " << refinement.peak_weight << "}";
-    write_text_output(args.text("-o", "-"), spheremesh::sphere_mesh_to_json(sm, extra.str()));
+    const nlohmann::json parameters = {{"spheres", spheres}, {"sigma", options.sigma},
+                                       {"enrich", options.enrichment}, {"refine", refinement.iterations},
+                                       {"peak_weight", refinement.peak_weight}};
+    write_text_output(args.text("-o", "-"), spheremesh::sphere_mesh_to_json(sm, {{"parameters", parameters}}));
     if (args.has("--stats")) {
       std::cerr << input_path << ": " << mesh.vertices.rows() << " vertices, "
                 << mesh.triangles.rows() << " triangles\n"

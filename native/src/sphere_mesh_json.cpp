@@ -2,14 +2,14 @@
 
 #include <fstream>
 #include <iomanip>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "spheremesh/errors.h"
 
 namespace spheremesh {
 
-std::string sphere_mesh_to_json(const SphereMesh& sm, const std::string& extra_json) {
+std::string sphere_mesh_to_json(const SphereMesh& sm, const nlohmann::json& extra) {
+  if (!extra.is_object()) throw InputError("sphere_mesh_to_json: the extra members must be a JSON object");
   std::ostringstream out;
   out << std::setprecision(17);
   out << "{\"format\": \"spheremesh\", \"version\": 1,\n \"spheres\": [";
@@ -27,7 +27,7 @@ std::string sphere_mesh_to_json(const SphereMesh& sm, const std::string& extra_j
         << sm.triangles(t, 2) << "]";
   }
   out << "]";
-  if (!extra_json.empty()) out << ",\n " << extra_json;
+  for (const auto& [key, value] : extra.items()) out << ",\n " << nlohmann::json(key).dump() << ": " << value.dump();
   out << "}\n";
   return out.str();
 }

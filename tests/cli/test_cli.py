@@ -34,6 +34,13 @@ class Approximate(unittest.TestCase):
         for simplex in document["edges"] + document["triangles"]:
             self.assertTrue(all(0 <= i < 45 for i in simplex))
 
+    def test_records_the_options_it_ran_with(self):
+        result = run("approximate", ELEPHANT, "--spheres", "12", "--sigma", "0.25", "--enrich", "0.01",
+                     "--refine", "3", "--peak-weight", "7.5")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(json.loads(result.stdout)["parameters"],
+                         {"spheres": 12, "sigma": 0.25, "enrich": 0.01, "refine": 3, "peak_weight": 7.5})
+
     def test_output_file_and_stats(self):
         with tempfile.TemporaryDirectory() as folder:
             out = pathlib.Path(folder) / "e.json"

@@ -4,13 +4,15 @@
 //    "triangles": [[i,j,k],...], ...}
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "spheremesh/sphere_mesh.h"
 
 namespace spheremesh {
 
-/// The JSON text; `extra_json` (an object's members, e.g. "\"stats\": {...}", or empty) is
-/// appended to the top-level object.
-std::string sphere_mesh_to_json(const SphereMesh& sphere_mesh, const std::string& extra_json = {});
+/// The JSON text, spheres to 17 significant digits; the members of `extra` (a JSON object, e.g.
+/// {"parameters": {...}}) follow the sphere-mesh's in the top-level object.
+std::string sphere_mesh_to_json(const SphereMesh& sphere_mesh, const nlohmann::json& extra = nlohmann::json::object());
 
 /// Parses and validates a sphere-mesh JSON text; throws InputError naming what is wrong.
 SphereMesh sphere_mesh_from_json(const std::string& text);
