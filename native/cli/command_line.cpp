@@ -3,8 +3,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <system_error>
+
+#include <unistd.h>
 
 #include "spheremesh/errors.h"
 
@@ -62,12 +66,45 @@ void CommandLine::require_positional(size_t count, const std::string& names) con
   }
 }
 
+namespace {
+
+// Opens, writes, flushes and closes `path`, checking each: a full disk or a closed pipe is an
+// error here, not a short file. Errors name `target`, the file the user asked for.
+void write_checked(const std::string& path, const std::string& target, const std::string& text) {
+  std::ofstream file(path, std::ios::binary);
+  if (!file) throw spheremesh::InputError(target + ": cannot open the file for writing");
+  file << text;
+  file.close();
+  if (!file) throw spheremesh::InputError(target + ": cannot write the file (is the disk full?)");
+}
+
+}  // namespace
+
 void write_text_output(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
-    std::cout << text;
-    std::cout.flush();
+    std::cout << text << std::flush;
+    if (!std::cout) throw spheremesh::InputError("standard output: cannot write the result");
     return;
   }
-  std::ofstream file(path);
-  if (!file || !(file << text)) throw spheremesh::InputError(path + ": cannot write the file");
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status)) throw spheremesh::InputError(path + ": is a folder, not a file");
+  // A pipe or a device (/dev/stdout, /dev/full) cannot be replaced by a rename: written in place.
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    write_checked(path, path, text);
+    return;
+  }
+  // A regular file: written beside the target and renamed over it only once complete, so the
+  // target is never left half-written.
+  const std::string partial = path + ".partial-" + std::to_string(::getpid());
+  try {
+    write_checked(partial, path, text);
+    std::filesystem::rename(partial, path);
+  } catch (const std::filesystem::filesystem_error& failure) {
+    std::filesystem::remove(partial, error);
+    throw spheremesh::InputError(path + ": cannot replace the file: " + failure.code().message());
+  } catch (...) {
+    std::filesystem::remove(partial, error);
+    throw;
+  }
 }

@@ -48,5 +48,7 @@ int run_reporting_errors(const char* usage, Body&& body) {
   }
 }
 
-/// Writes `text` to `path`, or to stdout for "-" or an empty path; throws on failure.
+/// Writes `text` to `path`, or to stdout for "-" or an empty path; throws InputError naming the
+/// target on any failure (a full disk included). A regular file is written beside the target and
+/// renamed over it when complete, so it is never left half-written.
 void write_text_output(const std::string& path, const std::string& text);

@@ -34,6 +34,25 @@ class Approximate(unittest.TestCase):
         for simplex in document["edges"] + document["triangles"]:
             self.assertTrue(all(0 <= i < 45 for i in simplex))
 
+    def test_a_failed_write_is_an_error_and_leaves_no_file(self):
+        # A full disk, a folder, a missing folder: each a one-line error and a non-zero exit,
+        # with no partial file left behind.
+        with tempfile.TemporaryDirectory() as folder:
+            for target, words in (("/dev/full", "disk full"), (folder, "is a folder"),
+                                  (str(pathlib.Path(folder) / "missing" / "e.json"), "cannot open")):
+                result = run("approximate", ELEPHANT, "--spheres", "5", "-o", target)
+                self.assertEqual(result.returncode, 1, target)
+                lines = result.stderr.strip().splitlines()
+                self.assertEqual(len(lines), 1, result.stderr)
+                self.assertTrue(lines[0].startswith(f"spheremesh: {target}: "), lines[0])
+                self.assertIn(words, lines[0])
+            self.assertEqual(list(pathlib.Path(folder).iterdir()), [])
+        with open("/dev/full", "w") as full:
+            result = subprocess.run([BINARY, "approximate", ELEPHANT, "--spheres", "5"], stdout=full,
+                                    stderr=subprocess.PIPE, text=True, timeout=300)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("standard output: cannot write", result.stderr)
+
     def test_records_the_options_it_ran_with(self):
         result = run("approximate", ELEPHANT, "--spheres", "12", "--sigma", "0.25", "--enrich", "0.01",
                      "--refine", "3", "--peak-weight", "7.5")
