@@ -310,7 +310,11 @@ class SPHERE_MESHES_OT_export(_SessionOperator, bpy.types.Operator, ExportHelper
         if source.sphere_meshes.rig is None:
             self.report({"ERROR"}, f"'{source.name}' has no rig to export: press Build Rig first")
             return {"CANCELLED"}
-        filepath = export.with_extension(bpy.path.abspath(self.filepath), self.file_format)
+        chosen = bpy.path.abspath(self.filepath)
+        if os.path.isdir(chosen) or not os.path.basename(chosen):  # it would write FOLDER/.glb
+            self.report({"ERROR"}, f"Could not export '{source.name}': {chosen} is a folder: choose a file name")
+            return {"CANCELLED"}
+        filepath = export.with_extension(chosen, self.file_format)
         folder = os.path.dirname(filepath) or "."
         if not os.path.isdir(folder):
             self.report({"ERROR"}, f"Could not export '{source.name}': folder {folder} does not exist")

@@ -1,6 +1,8 @@
 """Bad inputs give reports (RuntimeError in a script), change nothing and never crash Blender."""
+import os
 import pathlib
 import sys
+import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))
 import blender_scene  # noqa: E402
@@ -69,6 +71,11 @@ fails(ops.export, ["build rig"], filepath="/tmp/never.glb", file_format="GLTF")
 fails(ops.remove_rig, ["no rig"])
 assert ops.build_rig() == {"FINISHED"}
 fails(ops.export, ["could not export"], filepath="/nonexistent-folder/rig.fbx", file_format="FBX")
+# A folder is no file name: nothing may land as FOLDER/.glb.
+with tempfile.TemporaryDirectory() as folder:
+    fails(ops.export, ["is a folder"], filepath=folder, file_format="GLTF")
+    fails(ops.export, ["is a folder"], filepath=folder + "/", file_format="FBX")
+    assert not os.listdir(folder), os.listdir(folder)
 
 # Edit mode is not a state to build objects in.
 bpy.ops.object.mode_set(mode="EDIT")
