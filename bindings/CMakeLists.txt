@@ -129,11 +129,13 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/tools/official_blenders.txt SPHEREMESH_OFFICI
 set(SPHEREMESH_OFFICIAL_BLENDERS ${SPHEREMESH_OFFICIAL_BLENDERS} PARENT_SCOPE)  # tests/ runs in each
 list(GET SPHEREMESH_OFFICIAL_BLENDERS 0 extension_tool_blender)
 spheremesh_cached_folder(extension_tool_venv ${PROJECT_SOURCE_DIR}/tools/cached_venv.sh ${extension_tool_blender})
+set(SPHEREMESH_EXTENSION_DIR ${PROJECT_BINARY_DIR}/extension)
+set(SPHEREMESH_EXTENSION_DIR ${SPHEREMESH_EXTENSION_DIR} PARENT_SCOPE)  # tests/ installs its zips
 file(GLOB_RECURSE SPHEREMESH_EXTENSION_TOOL ${extension_tool_venv}/lib/python3.11/site-packages/bpy/*/blender_ext.py)
 add_custom_target(extension
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/package_extension.py
           --addon ${PROJECT_SOURCE_DIR}/addon --manifest ${PROJECT_SOURCE_DIR}/blender_manifest.toml
           --stubs ${CMAKE_CURRENT_SOURCE_DIR}/_spheremesh.pyi --wheels ${SPHEREMESH_WHEEL_DIR}
-          --extension-tool ${SPHEREMESH_EXTENSION_TOOL} --output-dir ${PROJECT_BINARY_DIR}/extension
+          --extension-tool ${SPHEREMESH_EXTENSION_TOOL} --output-dir ${SPHEREMESH_EXTENSION_DIR}
   DEPENDS wheels
-  COMMENT "Building the extension and the legacy add-on zip in ${PROJECT_BINARY_DIR}/extension")
+  COMMENT "Building the extension and the legacy add-on zip in ${SPHEREMESH_EXTENSION_DIR}")

@@ -24,14 +24,17 @@ set_tests_properties(fetch_real_meshes PROPERTIES FIXTURES_SETUP real_meshes)
 # below, as addon[<blender>]/<test>. A Blender that is missing gets a test that fails and says
 # so: the matrix never passes by leaving one out. tools/run_tests.sh lists what ran.
 file(GLOB SPHEREMESH_ADDON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/addon/test_*.py)
-set(SPHEREMESH_EXTENSION_DIR ${PROJECT_BINARY_DIR}/extension)  # bindings/ builds both zips there
 set(SPHEREMESH_EXTENSION_ZIP ${SPHEREMESH_EXTENSION_DIR}/sphere_meshes-${PROJECT_VERSION}-linux_x64.zip)
 set(SPHEREMESH_RUN_INSTALLED ${CMAKE_CURRENT_SOURCE_DIR}/addon/run_installed.py)
 
-function(spheremesh_addon_tests blender)  # the command that runs a test script follows
+# The command that runs a test script follows the row's name: @TEST@ stands for the script's
+# path, @TEST_IN_SOURCE@ for its path inside the source tree.
+function(spheremesh_addon_tests blender)
   foreach(test_script ${SPHEREMESH_ADDON_TESTS})
     get_filename_component(test_name ${test_script} NAME_WE)
+    file(RELATIVE_PATH test_in_source ${PROJECT_SOURCE_DIR} ${test_script})
     string(REPLACE "@TEST@" ${test_script} command "${ARGN}")
+    string(REPLACE "@TEST_IN_SOURCE@" ${test_in_source} command "${command}")
     add_test(NAME addon[${blender}]/${test_name} COMMAND ${command})
     set_tests_properties(addon[${blender}]/${test_name} PROPERTIES TIMEOUT 600)
   endforeach()
@@ -69,14 +72,9 @@ if(SPHEREMESH_BUILD_PYTHON AND SPHEREMESH_BUILD_WHEELS)
   set(binds --bind ${PROJECT_SOURCE_DIR}:/spheremesh --bind ${PROJECT_BINARY_DIR}:/spheremesh-build --)
   file(RELATIVE_PATH zip_in_build ${PROJECT_BINARY_DIR} ${SPHEREMESH_EXTENSION_ZIP})
   file(RELATIVE_PATH runner_in_source ${PROJECT_SOURCE_DIR} ${SPHEREMESH_RUN_INSTALLED})
-  foreach(test_script ${SPHEREMESH_ADDON_TESTS})
-    file(RELATIVE_PATH test_in_source ${PROJECT_SOURCE_DIR} ${test_script})
-    get_filename_component(test_name ${test_script} NAME_WE)
-    add_test(NAME addon[debian13-blender]/${test_name}
-      COMMAND bash ${in_root} blender13 ${binds} python3 /spheremesh/${runner_in_source} --blender /usr/bin/blender
-              --extension /spheremesh-build/${zip_in_build} /spheremesh/${test_in_source})
-    set_tests_properties(addon[debian13-blender]/${test_name} PROPERTIES TIMEOUT 600)
-  endforeach()
+  spheremesh_addon_tests(debian13-blender bash ${in_root} blender13 ${binds} python3 /spheremesh/${runner_in_source}
+                         --blender /usr/bin/blender --extension /spheremesh-build/${zip_in_build}
+                         /spheremesh/@TEST_IN_SOURCE@)
   # d) The wheels on clean machines (Debian minbase roots with python3 and python3-numpy only).
   foreach(pair clean12:cp311 clean13:cp313)
     string(REPLACE ":" ";" pair ${pair})

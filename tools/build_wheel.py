@@ -36,7 +36,7 @@ def wheel_files(module, version, tag):
             f"Metadata-Version: 2.1\nName: {DISTRIBUTION}\nVersion: {version}\n"
             f"Summary: {SUMMARY}\nLicense: GPL-3.0-or-later\nRequires-Dist: numpy\n").encode()),
         (f"{dist_info}/WHEEL", (
-            f"Wheel-Version: 1.0\nGenerator: spheremesh pack_wheel.py\nRoot-Is-Purelib: false\n"
+            f"Wheel-Version: 1.0\nGenerator: spheremesh build_wheel.py\nRoot-Is-Purelib: false\n"
             f"Tag: {tag}\n").encode()),
     ]
     record = "\n".join([record_line(name, data) for name, data in files] + [f"{dist_info}/RECORD,,", ""])
