@@ -103,6 +103,10 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
             return None
         return source, mesh_arrays.vertex_positions(source.data), mesh_arrays.triangles(source.data)
 
+    def _hierarchy_options(self):
+        """The engine's options, copied out of the operator's properties."""
+        return {"sigma": self.sigma, "enrichment": self.enrichment}
+
     def _finish(self, source, hierarchy):
         if not hierarchy.min_spheres <= self.spheres <= hierarchy.max_spheres:
             self.report({"ERROR"}, f"'{source.name}' can be approximated with {hierarchy.min_spheres} "
@@ -123,7 +127,7 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
             return {"CANCELLED"}
         source, vertices, triangles = inputs
         try:
-            hierarchy = _spheremesh.Hierarchy(vertices, triangles, sigma=self.sigma, enrichment=self.enrichment)
+            hierarchy = _spheremesh.Hierarchy(vertices, triangles, **self._hierarchy_options())
         except ValueError as error:
             self.report({"ERROR"}, f"'{source.name}': {error}")
             return {"CANCELLED"}
@@ -143,8 +147,8 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         self._outcome = {}
         # The thread gets copies: an operator's properties are Blender data, not to be read
         # off the main thread.
-        options = {"sigma": self.sigma, "enrichment": self.enrichment}
-        self._thread = threading.Thread(target=self._build, args=(*inputs[1:], options), daemon=True)
+        self._thread = threading.Thread(target=self._build, args=(*inputs[1:], self._hierarchy_options()),
+                                        daemon=True)
         self._thread.start()
         window_manager = context.window_manager
         self._timer = window_manager.event_timer_add(0.1, window=context.window)
