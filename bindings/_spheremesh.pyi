@@ -126,7 +126,7 @@ def boundary_mesh(spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
                   resolution: int = 64) -> tuple[np.ndarray, np.ndarray]:
     """The closed surface of the union of spheres, round cones and slabs: (vertices (n, 3)
     float64, triangles (m, 3) int32), outward. `resolution`: grid cells along the longest side
-    of the bounding box, in [2, 2048]; ValueError outside or on a bad sphere-mesh."""
+    of the bounding box, in [2, 512]; ValueError outside or on a bad sphere-mesh."""
 
 def approximation_error(input_vertices: np.ndarray, input_triangles: np.ndarray,
                         spheres: np.ndarray, edges: np.ndarray, triangles: np.ndarray,
@@ -137,4 +137,4 @@ def approximation_error(input_vertices: np.ndarray, input_triangles: np.ndarray,
     area samples per surface; the sphere-mesh is sampled through its boundary mesh at
     `resolution`, outer boundary only (enclosed voids, e.g. inside a hollow shell of slabs, are
     filled; see docs/measurement.md). The input is prepared first (welded, cleaned). ValueError on a wrong shape,
-    an input without area, samples < 1 or a resolution outside [2, 2048]."""
+    an input without area, samples outside [1, 1e7] or a resolution outside [2, 512]."""

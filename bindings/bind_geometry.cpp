@@ -25,7 +25,7 @@ void bind_geometry(py::module_& m) {
         py::arg("spheres"), py::arg("edges"), py::arg("triangles"), py::arg("resolution") = 64,
         "The closed surface of the union of spheres, round cones and slabs: (vertices (n, 3) "
         "float64, triangles (m, 3) int32). `resolution`: grid cells along the longest side of "
-        "the bounding box, in [2, 2048]; ValueError outside.");
+        "the bounding box, in [2, 512]; ValueError outside.");
 
   const ErrorSampling default_sampling;
   m.def("approximation_error",
@@ -54,5 +54,5 @@ void bind_geometry(py::module_& m) {
         "Hausdorff distance and mean distances input -> sphere-mesh (m12) and sphere-mesh -> "
         "input (m21), in percent of the input's bounding-box diagonal: a dict with keys "
         "'hausdorff', 'm12', 'm21', as `spheremesh evaluate --json`. ValueError on a wrong "
-        "shape, an input without area, samples < 1 or a resolution outside [2, 2048].");
+        "shape, an input without area, samples outside [1, 1e7] or a resolution outside [2, 512].");
 }

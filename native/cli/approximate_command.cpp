@@ -1,7 +1,7 @@
 // spheremesh approximate INPUT --spheres N [--sigma S] [--enrich EPS] [--refine N] [--peak-weight W] [-o OUT.json] [--stats]
 #include <chrono>
-#include <cmath>
 #include <iostream>
+#include <tuple>
 
 #include "command_line.h"
 #include "commands.h"
@@ -9,6 +9,7 @@
 #include "spheremesh/errors.h"
 #include "spheremesh/level_refinement.h"
 #include "spheremesh/mesh_io.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/sphere_mesh_json.h"
 
 namespace {
@@ -18,20 +19,21 @@ const char kUsage[] =
     "                       [--peak-weight W] [-o OUT.json] [--stats]\n"
     "  Approximates the mesh INPUT (OFF, OBJ, PLY, STL) by a sphere-mesh of N spheres and writes\n"
     "  it as JSON (to stdout without -o, or with -o -).\n"
-    "  --sigma S     importance of curvature, default 1 (0: plain area weights)\n"
+    "  --sigma S     importance of curvature in [0, 1000], default 1 (0: plain area weights)\n"
     "  --enrich EPS  neighbourhood enrichment distance as a fraction of the bounding-box\n"
-    "                diagonal, default 0 (off); e.g. 0.02 lets thin shells become sheets\n"
+    "                diagonal, default 0 (off); e.g. 0.02 lets thin shells become sheets; at most\n"
+    "                0.5, and refused when it links more than 64 other vertices per vertex\n"
     "  --point-pull W  weight of the centre's pull toward its region (regularises tube fits),\n"
-    "                relative to the plane terms; default 1e-2, 0 = the paper's plain metric\n"
+    "                relative to the plane terms, in [0, 1000]; default 1e-2, 0 = the paper's plain metric\n"
     "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres\n"
     "                and radii, each within its bound) to reduce the squared distances between the\n"
     "                input and the union, both ways, then two rounds of N on the peak term below\n"
-    "                (docs/algorithm.md); default 8, 0 = the decimation's spheres; the complex\n"
+    "                (docs/algorithm.md); default 8, at most 100, 0 = the decimation's spheres; the complex\n"
     "                and the hierarchy are unchanged\n"
     "  --peak-weight W  in each round, distances beyond 0.7 times the largest (input points, and\n"
     "                the union's boundary seen from outside) pay W times more on their excess,\n"
     "                which lowers the Hausdorff distance; the round whose spheres measured the\n"
-    "                smallest maximum is kept; default 1000, 0 = no rounds (several times faster)\n"
+    "                smallest maximum is kept; default 1000, at most 1e6, 0 = no rounds (several times faster)\n"
     "  --stats       print counts, mesh repairs and timings on stderr";
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
@@ -57,10 +59,16 @@ int run_approximate(int argc, char** argv) {
     const int spheres = args.integer("--spheres", 0);
     spheremesh::LevelRefinementOptions refinement;
     refinement.iterations = args.integer("--refine", refinement.iterations);
-    if (refinement.iterations < 0) throw UsageError("--refine must be at least 0");
     refinement.peak_weight = args.number("--peak-weight", refinement.peak_weight);
-    if (!(refinement.peak_weight >= 0.0 && std::isfinite(refinement.peak_weight)))
-      throw UsageError("--peak-weight must be a finite number at least 0");
+    // Checked before reading, so that a bad option is not reported against the file (the
+    // engine checks them again, and the enrichment's pair budget once it sees the mesh).
+    for (const auto& [flag, range, value] :
+         {std::tuple{"--sigma", spheremesh::kSigmaRange, options.sigma},
+          {"--enrich", spheremesh::kEnrichmentRange, options.enrichment},
+          {"--point-pull", spheremesh::kPointPullRange, options.point_pull},
+          {"--refine", spheremesh::kRefineIterationsRange, double(refinement.iterations)},
+          {"--peak-weight", spheremesh::kPeakWeightRange, refinement.peak_weight}})
+      spheremesh::check_option({flag, range.low, range.high}, value);
 
     const auto start = std::chrono::steady_clock::now();
     const spheremesh::TriangleMesh mesh = spheremesh::read_mesh(input_path);

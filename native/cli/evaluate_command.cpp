@@ -8,6 +8,7 @@
 #include "spheremesh/errors.h"
 #include "spheremesh/mesh_io.h"
 #include "spheremesh/mesh_preparation.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/sphere_mesh_json.h"
 
 namespace {
@@ -28,8 +29,9 @@ const char kUsage[] =
     "  are exact (AABB tree). A sphere-mesh is sampled through its boundary mesh, built by\n"
     "  marching tetrahedra on a grid of R cells along its longest side with every sample moved\n"
     "  onto the exact surface; input points outside the union get their exact distance to it.\n"
-    "  --samples N     area samples per surface, default 200000\n"
-    "  --resolution R  boundary grid cells along the sphere-mesh's longest side, default 128\n"
+    "  --samples N     area samples per surface, default 200000, at most 10000000 (about 1 GB)\n"
+    "  --resolution R  boundary grid cells along the sphere-mesh's longest side, default 128,\n"
+    "                  in [2, 512] (memory grows as R^3: about 1 GB at 512)\n"
     "  --json          print {\"hausdorff\": H, \"m12\": M12, \"m21\": M21} on stdout";
 
 bool is_sphere_mesh_file(const std::string& path) {
@@ -50,7 +52,11 @@ int run_evaluate(int argc, char** argv) {
     spheremesh::ErrorSampling sampling;
     sampling.samples = args.integer("--samples", sampling.samples);
     sampling.boundary_resolution = args.integer("--resolution", sampling.boundary_resolution);
-    if (sampling.samples < 1) throw UsageError("--samples must be at least 1");
+    spheremesh::check_option({"--samples", spheremesh::kSamplesRange.low, spheremesh::kSamplesRange.high},
+                             sampling.samples);
+    spheremesh::check_option({"--resolution", spheremesh::kBoundaryResolutionRange.low,
+                              spheremesh::kBoundaryResolutionRange.high},
+                             sampling.boundary_resolution);
 
     spheremesh::TriangleMesh input;
     try {

@@ -8,6 +8,7 @@
 
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/errors.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_mesh_distance.h"
 #include "spheremesh/surface_sampling.h"
@@ -133,7 +134,7 @@ OneSided measure_one_side(const TriangleMesh& surface, int sample_count, bool wi
 
 void check_sampled_surface(const TriangleMesh& mesh, const char* what, const ErrorSampling& sampling) {
   validate_mesh(mesh);
-  if (sampling.samples < 1) throw InputError("the sample count must be at least 1");
+  check_option(kSamplesRange, sampling.samples);
   if (sample_surface(mesh, 1).rows() == 0) throw InputError(std::string(what) + " has no surface area");
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "spheremesh/errors.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"
 
 namespace spheremesh {
@@ -403,9 +404,7 @@ std::vector<bool> enclosed_void_triangles(const TriangleMesh& mesh, const std::v
 }  // namespace
 
 BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution, bool mark_enclosed_voids) {
-  if (resolution < 2 || resolution > 2048) {
-    throw InputError("boundary mesh resolution " + std::to_string(resolution) + " is outside [2, 2048]");
-  }
+  check_option(kBoundaryResolutionRange, resolution);
   BoundaryMesh result;
   const Eigen::Vector3d extent = distance.bounds_max() - distance.bounds_min();
   if (distance.primitives().empty() || !(extent.maxCoeff() > 0.0)) return result;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -13,12 +14,29 @@
 
 #include "leaf_kernels.h"
 #include "spheremesh/errors.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_fit.h"
 #include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {
 namespace {
+
+// Enrichment distances below this would overflow the grid's cell indices. Above it, the pairs
+// enrichment adds are bounded, per vertex and in all, which bounds its memory (about 100 bytes
+// a pair) and the decimation's time: bunny00 (37,706 vertices) has 37 pairs per vertex at 0.02
+// of the diagonal, 207 at 0.05.
+constexpr double kSmallestEnrichment = 1e-6;
+constexpr size_t kMaxEnrichmentPairsPerVertex = 256;
+constexpr size_t kMaxEnrichmentPairs = size_t(1) << 24;
+
+[[noreturn]] void throw_too_many_enrichment_pairs(double enrichment, size_t max_pairs) {
+  std::ostringstream message;
+  message << "enrichment " << enrichment << " adds more than " << max_pairs << " pairs of vertices (at most "
+          << kMaxEnrichmentPairsPerVertex << " per vertex and " << kMaxEnrichmentPairs
+          << " in all), too many to decimate; use a smaller distance (typically 0.01 to 0.03)";
+  throw InputError(message.str());
+}
 
 // The queue holds one entry per node that has a pair: its cheapest pair when the entry was set.
 // Costs of a node's other pairs are at least that, and pairs with a node made later are covered
@@ -796,6 +814,7 @@ void Decimator::connect_nearby_vertices(double radius) {
   std::vector<std::pair<int64_t, int>> sorted(n);
   for (int i = 0; i < n; ++i) sorted[i] = {key(cell_of(i)), i};
   std::sort(sorted.begin(), sorted.end());
+  const size_t max_pairs = std::min(kMaxEnrichmentPairsPerVertex * static_cast<size_t>(n), kMaxEnrichmentPairs);
   std::vector<std::pair<int, int>> pairs;
   const double radius2 = radius * radius;
   for (int u = 0; u < n; ++u) {
@@ -812,6 +831,7 @@ void Decimator::connect_nearby_vertices(double radius) {
             if (d.squaredNorm() >= radius2) continue;
             if (normals.row(u).dot(d) > 0.0 && normals.row(v).dot(-d) > 0.0) continue;
             if (std::binary_search(neighbours_[u].begin(), neighbours_[u].end(), v)) continue;
+            if (pairs.size() >= max_pairs) throw_too_many_enrichment_pairs(radius, max_pairs);
             pairs.emplace_back(u, v);
           }
         }
@@ -840,12 +860,11 @@ CollapseHierarchy build_hierarchy(const TriangleMesh& prepared_mesh,
                                   const ProgressCallback& progress) {
   validate_mesh(prepared_mesh);
   if (prepared_mesh.triangles.rows() == 0) throw InputError("the mesh has no triangles");
-  if (!(options.sigma >= 0.0) || !std::isfinite(options.sigma))
-    throw InputError("sigma must be a finite number >= 0");
-  if (!(options.enrichment >= 0.0) || !(options.enrichment < 1.0))
-    throw InputError("enrichment must be in [0, 1) (a fraction of the bounding-box diagonal)");
-  if (!(options.point_pull >= 0.0) || !std::isfinite(options.point_pull))
-    throw InputError("point_pull must be a finite number >= 0");
+  check_option(kSigmaRange, options.sigma);
+  check_option(kEnrichmentRange, options.enrichment);
+  if (options.enrichment > 0.0 && options.enrichment < kSmallestEnrichment)
+    throw InputError("enrichment must be 0 (off) or at least 1e-06");
+  check_option(kPointPullRange, options.point_pull);
   const int n = static_cast<int>(prepared_mesh.vertices.rows());
   if (options.target_spheres < 0 || options.target_spheres > n)
     throw InputError("target_spheres must be in [0, " + std::to_string(n) + "]");

@@ -12,6 +12,7 @@
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/sphere_mesh_distance.h"
 #include "spheremesh/triangle_mesh_distance.h"
 #include "spheremesh/vertex_quadrics.h"
@@ -611,14 +612,16 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
     throw InputError("refine_level_spheres: vertex_sphere must have one entry per mesh vertex");
   for (int s : vertex_sphere)
     if (s < 0 || s >= sphere_count) throw InputError("refine_level_spheres: vertex_sphere out of range");
+  check_option(kRefineIterationsRange, options.iterations);
+  check_option(kPeakWeightRange, options.peak_weight);
   const auto non_negative = [](double x) { return x >= 0.0 && std::isfinite(x); };
-  if (options.iterations < 0 || !non_negative(options.proximity) || !non_negative(options.surface_weight) ||
+  if (!non_negative(options.proximity) || !non_negative(options.surface_weight) ||
       !(options.surface_scale > 0.0 && std::isfinite(options.surface_scale)) ||
       !non_negative(options.radius_bound_factor) || !non_negative(options.move_bound_factor) ||
-      !non_negative(options.peak_weight) || !(options.peak_threshold > 0.0 && options.peak_threshold <= 1.0))
+      !(options.peak_threshold > 0.0 && options.peak_threshold <= 1.0))
     throw InputError(
-        "refine_level_spheres: iterations, proximity, surface_weight, radius_bound_factor, "
-        "move_bound_factor and peak_weight must be finite and >= 0, surface_scale finite and > 0, "
+        "refine_level_spheres: proximity, surface_weight, radius_bound_factor and "
+        "move_bound_factor must be finite and >= 0, surface_scale finite and > 0, "
         "peak_threshold in (0, 1]");
   const double diagonal = bounding_box_diagonal(mesh.vertices);
 

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "spheremesh/errors.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/sphere_mesh_distance.h"
 #include "supernodal_cholesky.h"
 
@@ -103,8 +104,7 @@ double primitive_distance(const SphereMesh& sphere_mesh, int primitive, const Ei
 Eigen::VectorXd screened_mass(const TriangleMesh& mesh, double spread) {
   validate_mesh(mesh);
   if (mesh.triangles.rows() == 0) throw InputError("skinning: the mesh has no triangles");
-  if (!(std::isfinite(spread) && spread > 0))
-    throw InputError("skinning: spread must be finite and positive, got " + std::to_string(spread));
+  check_option(kSpreadRange, spread);
   const double diagonal = bounding_box_diagonal(mesh.vertices);
   const double diffusion_length = spread * diagonal;
   const double lambda = 1.0 / (diffusion_length * diffusion_length);

@@ -99,8 +99,6 @@ class Approximate(unittest.TestCase):
             (("approximate", ELEPHANT, "--spheres", "ten"), "--spheres"),
             (("approximate", ELEPHANT), "--spheres"),
             (("approximate", ELEPHANT, "--spheres", "5", "--bogus"), "--bogus"),
-            (("approximate", ELEPHANT, "--spheres", "5", "--sigma", "-1"), "sigma"),
-            (("approximate", ELEPHANT, "--spheres", "5", "--peak-weight", "-1"), "--peak-weight"),
             (("frobnicate",), "frobnicate"),
         ]:
             with self.subTest(args=args):
@@ -130,6 +128,77 @@ class Approximate(unittest.TestCase):
             figures = json.loads(result.stdout)
             self.assertEqual(set(figures), {"hausdorff", "m12", "m21"})
             self.assertTrue(0 < figures["m12"] <= figures["hausdorff"] < 20)
+
+
+# One file per class of hostile input the readers once crashed, hung or exhausted memory on, or
+# read silently wrong; each must be refused quickly with this exact message (after the path).
+HOSTILE_FILES = [
+    ("no_element.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n",
+     ":3: property before any element"),
+    ("header_cut_short.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty fl",
+     ":5: expected 'property <type> <name>'"),
+    ("counts_missing.off", "OFF\n", ": the file ends before the vertex and face counts"),
+    ("claims_2e9_faces.off", "OFF\n4 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n",
+     ": the file ends after 1 of its 2000000000 faces"),
+    ("claims_2e9_corners.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n2000000000 0 1 2\n",
+     ":7: face 0 claims 2000000000 corners but its line holds 3 numbers"),
+    ("negative_index.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 3\n3 0 2 -1\n",
+     ":8: face 1: corner -1 is out of range: the vertices are 0 to 3"),
+    ("nan.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 nan\n0 0 1\n3 0 1 2\n", ":5: coordinate 'nan' is not a finite number"),
+    ("inf.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 -inf\n0 0 1\n3 0 1 2\n",
+     ":5: coordinate '-inf' is not a finite number"),
+    ("word.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 zero\n0 0 1\n3 0 1 2\n", ":5: coordinate 'zero' is not a number"),
+]
+
+
+class HostileInputs(unittest.TestCase):
+    def test_hostile_files_are_refused_with_their_line(self):
+        with tempfile.TemporaryDirectory() as folder:
+            for name, text, message in HOSTILE_FILES:
+                with self.subTest(file=name):
+                    path = pathlib.Path(folder) / name
+                    path.write_text(text)
+                    result = run("approximate", str(path), "--spheres", "2")
+                    self.assertEqual(result.returncode, 1)
+                    self.assertEqual(result.stdout, "")
+                    self.assertEqual(result.stderr.splitlines(), [f"spheremesh: {path}{message}"])
+
+    def test_every_option_is_bounded_and_refused_outside(self):
+        # Each bound keeps a documented value from exhausting memory or time (enrichment 0.9
+        # once took 8 GB on bunny00, --resolution 2048 9.3 GB); nothing is clamped silently.
+        for args, message in [
+            (("--sigma", "-1"), "--sigma must be in [0, 1000], got -1"),
+            (("--sigma", "1e9"), "--sigma must be in [0, 1000], got 1000000000"),
+            (("--enrich", "0.9"), "--enrich must be in [0, 0.5], got 0.9"),
+            (("--point-pull", "1e9"), "--point-pull must be in [0, 1000], got 1000000000"),
+            (("--refine", "101"), "--refine must be in [0, 100], got 101"),
+            (("--refine", "-1"), "--refine must be in [0, 100], got -1"),
+            (("--peak-weight", "-1"), "--peak-weight must be in [0, 1000000], got -1"),
+            (("--enrich", "1e-9"), f"{ELEPHANT}: enrichment must be 0 (off) or at least 1e-06"),
+            # Within range, but enriching every vertex with most of the others: refused by the
+            # pair budget once the mesh is read (2,775 vertices).
+            (("--enrich", "0.5", "--refine", "0"),
+             f"{ELEPHANT}: enrichment 0.5 adds more than 710400 pairs of vertices (at most 256 per vertex and "
+             "16777216 in all), too many to decimate; use a smaller distance (typically 0.01 to 0.03)"),
+        ]:
+            with self.subTest(args=args):
+                result = run("approximate", ELEPHANT, "--spheres", "10", *args)
+                self.assertEqual(result.returncode, 1)
+                self.assertEqual(result.stderr.splitlines(), [f"spheremesh: {message}"])
+        with tempfile.TemporaryDirectory() as folder:
+            approximation = str(pathlib.Path(folder) / "e.json")
+            self.assertEqual(run("approximate", ELEPHANT, "--spheres", "10", "--refine", "0",
+                                 "-o", approximation).returncode, 0)
+            for args, message in [
+                (("--resolution", "2048"), "--resolution must be in [2, 512], got 2048"),
+                (("--resolution", "1"), "--resolution must be in [2, 512], got 1"),
+                (("--samples", "0"), "--samples must be in [1, 10000000], got 0"),
+                (("--samples", "100000000"), "--samples must be in [1, 10000000], got 100000000"),
+            ]:
+                with self.subTest(args=args):
+                    result = run("evaluate", ELEPHANT, approximation, *args)
+                    self.assertEqual(result.returncode, 1)
+                    self.assertEqual(result.stderr.splitlines(), [f"spheremesh: {message}"])
 
 
 if __name__ == "__main__":

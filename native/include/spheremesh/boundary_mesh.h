@@ -33,7 +33,7 @@ struct BoundaryMesh {
   std::vector<char> exterior_point;
 };
 
-/// `resolution`: grid cells along the longest side of the union's bounding box, in [2, 2048]
+/// `resolution`: grid cells along the longest side of the union's bounding box, in [2, 512] (kBoundaryResolutionRange)
 /// (the cell size is that side / resolution). Throws InputError for a resolution out of range.
 /// An empty sphere-mesh gives an empty mesh. Radius-0 primitives (zero volume) give nothing.
 /// `mark_enclosed_voids` fills `on_enclosed_void` by a flood fill of the exterior over the grid

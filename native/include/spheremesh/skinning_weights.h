@@ -64,7 +64,7 @@ class SkinningSolver {
   /// that carry no area: a mesh without area (collinear) gives each vertex weight 1 on its
   /// closest primitive. Throws InputError on an invalid mesh, a mesh without triangles, one
   /// too small or large for doubles (a single point, or coordinates beyond about 1e77), or a
-  /// spread that is not finite and positive.
+  /// spread outside kSpreadRange (option_limits.h).
   explicit SkinningSolver(const TriangleMesh& mesh, double spread = kDefaultSpread);
   ~SkinningSolver();
   SkinningSolver(SkinningSolver&&) noexcept;
