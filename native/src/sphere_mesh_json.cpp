@@ -34,28 +34,60 @@ std::string sphere_mesh_to_json(const SphereMesh& sm, const nlohmann::json& extr
 
 namespace {
 
-template <int Columns, typename Matrix>
-Matrix rows_of(const nlohmann::json& document, const char* key) {
-  if (!document.contains(key)) {
-    if (std::string(key) == "spheres") throw InputError("missing \"spheres\"");
-    return Matrix(0, Columns);
-  }
+// The list `key`, checked to hold rows of `columns` entries each; nullptr when absent.
+const nlohmann::json* rows_of(const nlohmann::json& document, const char* key, size_t columns) {
+  if (!document.contains(key)) return nullptr;
   const nlohmann::json& list = document.at(key);
-  if (!list.is_array()) throw InputError(std::string("\"") + key + "\" is not a list");
-  Matrix m(static_cast<Eigen::Index>(list.size()), Columns);
+  if (!list.is_array()) throw InputError(std::string(key) + " is not a list");
   for (size_t i = 0; i < list.size(); ++i) {
-    if (!list[i].is_array() || list[i].size() != Columns) {
-      throw InputError(std::string("\"") + key + "\"[" + std::to_string(i) + "] does not have " +
-                       std::to_string(Columns) + " numbers");
-    }
-    for (int k = 0; k < Columns; ++k) {
-      if (!list[i][k].is_number()) {
-        throw InputError(std::string("\"") + key + "\"[" + std::to_string(i) + "] is not numeric");
-      }
-      m(i, k) = list[i][k].get<typename Matrix::Scalar>();
+    if (!list[i].is_array() || list[i].size() != columns) {
+      throw InputError(std::string(key) + "[" + std::to_string(i) + "] is not a list of " +
+                       std::to_string(columns) + " numbers");
     }
   }
-  return m;
+  return &list;
+}
+
+std::string entry_name(const char* key, size_t row, size_t column) {
+  return std::string(key) + "[" + std::to_string(row) + "][" + std::to_string(column) + "]";
+}
+
+Spheres spheres_of(const nlohmann::json& document) {
+  const nlohmann::json* list = rows_of(document, "spheres", 4);
+  if (!list) throw InputError("missing \"spheres\"");
+  Spheres spheres(static_cast<Eigen::Index>(list->size()), 4);
+  for (size_t i = 0; i < list->size(); ++i) {
+    for (size_t k = 0; k < 4; ++k) {
+      const nlohmann::json& entry = (*list)[i][k];
+      if (!entry.is_number()) throw InputError(entry_name("spheres", i, k) + ": " + entry.dump() + " is not a number");
+      spheres(i, k) = entry.get<double>();
+    }
+  }
+  return spheres;
+}
+
+// Rows of sphere indices: each entry a JSON integer in [0, sphere_count), never a float
+// truncated or a 64-bit value wrapped to another index.
+template <typename Matrix>
+Matrix sphere_indices_of(const nlohmann::json& document, const char* key, Eigen::Index sphere_count) {
+  constexpr int columns = Matrix::ColsAtCompileTime;
+  const nlohmann::json* list = rows_of(document, key, columns);
+  if (!list) return Matrix(0, columns);
+  Matrix rows(static_cast<Eigen::Index>(list->size()), columns);
+  for (size_t i = 0; i < list->size(); ++i) {
+    for (size_t k = 0; k < columns; ++k) {
+      const nlohmann::json& entry = (*list)[i][k];
+      const bool in_range = entry.is_number_unsigned() ? entry.get<uint64_t>() < static_cast<uint64_t>(sphere_count)
+                            : entry.is_number_integer() ? entry.get<int64_t>() >= 0 && entry.get<int64_t>() < sphere_count
+                                                        : false;
+      if (!in_range) {
+        throw InputError(entry_name(key, i, k) + ": " + entry.dump() + " is not a sphere index (there are " +
+                         std::to_string(sphere_count) + " spheres)");
+      }
+      rows(i, k) = static_cast<int>(entry.get<int64_t>());
+    }
+  }
+  return rows;
 }
 
 }  // namespace
@@ -68,9 +100,9 @@ SphereMesh sphere_mesh_from_json(const std::string& text) {
   }
   if (document.value("version", 0) != 1) throw InputError("unsupported sphere-mesh version");
   SphereMesh sm;
-  sm.spheres = rows_of<4, Spheres>(document, "spheres");
-  sm.edges = rows_of<2, Edges>(document, "edges");
-  sm.triangles = rows_of<3, Triangles>(document, "triangles");
+  sm.spheres = spheres_of(document);
+  sm.edges = sphere_indices_of<Edges>(document, "edges", sm.spheres.rows());
+  sm.triangles = sphere_indices_of<Triangles>(document, "triangles", sm.spheres.rows());
   validate_sphere_mesh(sm);
   return sm;
 }

@@ -14,7 +14,9 @@ namespace spheremesh {
 /// {"parameters": {...}}) follow the sphere-mesh's in the top-level object.
 std::string sphere_mesh_to_json(const SphereMesh& sphere_mesh, const nlohmann::json& extra = nlohmann::json::object());
 
-/// Parses and validates a sphere-mesh JSON text; throws InputError naming what is wrong.
+/// Parses and validates a sphere-mesh JSON text; throws InputError naming what is wrong and
+/// where, e.g. "edges[3][1]: 1.7 is not a sphere index (there are 4 spheres)": an index must be
+/// a JSON integer within the spheres, never a float or a 64-bit value read as another index.
 SphereMesh sphere_mesh_from_json(const std::string& text);
 
 /// Reads a file holding sphere-mesh JSON; throws InputError("<path>: ...").
