@@ -5,7 +5,8 @@ include(GoogleTest)
 
 file(GLOB SPHEREMESH_NATIVE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/native/*.cpp)
 add_executable(spheremesh_tests ${SPHEREMESH_NATIVE_TESTS})
-target_link_libraries(spheremesh_tests PRIVATE spheremesh_core GTest::gtest GTest::gtest_main)
+find_package(OpenMP REQUIRED)  # tests of what happens inside parallel regions
+target_link_libraries(spheremesh_tests PRIVATE spheremesh_core GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 # The library's private kernels (native/src/leaf_kernels.h) are tested against their definitions.
 target_include_directories(spheremesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/native/src)
 target_compile_definitions(spheremesh_tests PRIVATE

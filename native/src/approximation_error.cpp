@@ -6,6 +6,7 @@
 #include <queue>
 #include <vector>
 
+#include "parallel_exceptions.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/mesh_adjacency.h"
@@ -26,8 +27,11 @@ struct OneSided {
 template <class DistanceToOther>
 Eigen::VectorXd distances_at(const Vertices& points, const DistanceToOther& distance) {
   Eigen::VectorXd result(points.rows());
+  ParallelExceptions errors;  // distance() may throw (reaches_exterior refuses unmarked voids)
 #pragma omp parallel for schedule(dynamic, 256)
-  for (Eigen::Index p = 0; p < points.rows(); ++p) result[p] = distance(Eigen::Vector3d(points.row(p).transpose()));
+  for (Eigen::Index p = 0; p < points.rows(); ++p)
+    errors.run([&] { result[p] = distance(Eigen::Vector3d(points.row(p).transpose())); });
+  errors.rethrow();
   return result;
 }
 

@@ -7,9 +7,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
+#include "parallel_exceptions.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/mesh_adjacency.h"
 
@@ -425,20 +427,30 @@ BoundaryMesh boundary_mesh(const SphereMeshDistance& distance, int resolution, b
       for (int k = 0; k < grid.cells[2]; k += kBlockCells) block_starts.push_back({i, j, k});
   // Blocks are independent: each thread meshes whole blocks into their own surfaces.
   std::vector<BlockSurface> surfaces(block_starts.size());
+  // The mesher's tables and the surfaces grow in the region: a failure is kept and rethrown
+  // after it (a thread that could not set up still reaches the loop's barrier).
+  ParallelExceptions errors;
 #pragma omp parallel
   {
-    TetrahedraMesher mesher(distance, grid);
-    BlockValues values(distance, grid);
+    std::optional<TetrahedraMesher> mesher;
+    std::optional<BlockValues> values;
+    errors.run([&] {
+      mesher.emplace(distance, grid);
+      values.emplace(distance, grid);
+    });
 #pragma omp for schedule(dynamic)
     for (int block = 0; block < static_cast<int>(block_starts.size()); ++block) {
-      const std::array<int, 3>& start = block_starts[block];
-      std::array<int, 3> size;
-      for (int axis = 0; axis < 3; ++axis) size[axis] = std::min(kBlockCells, grid.cells[axis] - start[axis]);
-      values.reset(start, size);
-      mesher.start_block(surfaces[block]);
-      mesh_narrow_band(distance, grid, start, size, values, mesher);
+      errors.run([&] {
+        const std::array<int, 3>& start = block_starts[block];
+        std::array<int, 3> size;
+        for (int axis = 0; axis < 3; ++axis) size[axis] = std::min(kBlockCells, grid.cells[axis] - start[axis]);
+        values->reset(start, size);
+        mesher->start_block(surfaces[block]);
+        mesh_narrow_band(distance, grid, start, size, *values, *mesher);
+      });
     }
   }
+  errors.rethrow();
   std::vector<long long> outside_point;
   result.mesh = merge_block_surfaces(surfaces, outside_point);
   if (mark_enclosed_voids) {

@@ -257,10 +257,10 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   };
 
   const int subtree_count = static_cast<int>(plan_.subtree_offsets.size()) - 1;
+  // Every thread's buffers are sized here, before the region, which then cannot throw
+  // (std::bad_alloc escaping it would terminate the process).
   buffers_.resize(omp_get_max_threads());
-#pragma omp parallel
-  {
-    SubtreeBuffers& buffers = buffers_[omp_get_thread_num()];
+  for (SubtreeBuffers& buffers : buffers_) {
     buffers.positions.resize(3 * size_t(plan_.max_subtree_vertices));
     buffers.projections.resize(kWidthDirectionCount * size_t(plan_.max_subtree_vertices));
     buffers.planes.resize(kPlaneDoubles * size_t(plan_.max_subtree_triangles));
@@ -268,6 +268,10 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     buffers.stack.resize(plan_.max_stack_depth);
     buffers.fits.resize(plan_.max_subtree_slots / 4);
     buffers.slot_centres.resize(3 * size_t(plan_.max_subtree_slots));
+  }
+#pragma omp parallel
+  {
+    SubtreeBuffers& buffers = buffers_[omp_get_thread_num()];
     std::vector<NodeState>& stack = buffers.stack;
 #pragma omp for schedule(dynamic, 1)
     for (int s = 0; s < subtree_count; ++s) {

@@ -9,6 +9,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include "parallel_exceptions.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
@@ -344,12 +345,14 @@ std::vector<SurfaceSample> seen_boundary_samples(const SphereMesh& sphere_mesh, 
     sample.area = area[i];
   }
   std::vector<char> seen(layout.size(), 0);
+  ParallelExceptions errors;  // reaches_exterior refuses a boundary without its voids marked
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < static_cast<int>(layout.size()); ++i) {
     if (!(layout[i].area > 0.0)) continue;
     const Eigen::Vector3d x = sample_point(sphere_mesh.spheres, layout[i]) + offset * layout[i].normal;
-    seen[i] = reaches_exterior(boundary, to_union, x);  // false inside the union
+    errors.run([&] { seen[i] = reaches_exterior(boundary, to_union, x); });  // false inside the union
   }
+  errors.rethrow();
   for (std::size_t i = 0; i < layout.size(); ++i)
     if (seen[i]) samples.push_back(layout[i]);
   return samples;

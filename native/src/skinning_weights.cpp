@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "parallel_exceptions.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_mesh_distance.h"
 #include "supernodal_cholesky.h"
@@ -320,28 +321,37 @@ SkinningWeights SkinningSolver::weights(const SphereMeshLevel& level, const Vert
   std::vector<RowMajorBlock> blocks(workers);
   std::vector<SupernodalCholesky::Scratch> scratch(workers);
   StrongestInfluences strongest(n, k);
+  // A block's right side and the solve's scratch are allocated in the region: a failure is
+  // kept and rethrown after it, and the work left is skipped.
+  ParallelExceptions errors;
 #pragma omp parallel num_threads(workers)
   for (int round_first = 0; round_first < block_count; round_first += workers) {
     const int round_size = std::min(workers, block_count - round_first);
 #pragma omp for schedule(static, 1)
     for (int b = 0; b < round_size; ++b) {
-      const int block = round_first + b;
-      const int columns = std::min(block_width, solved - block * block_width);
-      RowMajorBlock& right_side = blocks[b];
-      right_side.setZero(n, columns);
-      for (Eigen::Index i = 0; i < n; ++i)
-        if (block_of[closest[i]] == block) right_side(permuted_row[i], column_of[closest[i]]) = mass_[i];
-      factorization_->cholesky.solve_permuted_in_place(right_side, scratch[b]);
+      errors.run([&] {
+        const int block = round_first + b;
+        const int columns = std::min(block_width, solved - block * block_width);
+        RowMajorBlock& right_side = blocks[b];
+        right_side.setZero(n, columns);
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (block_of[closest[i]] == block) right_side(permuted_row[i], column_of[closest[i]]) = mass_[i];
+        factorization_->cholesky.solve_permuted_in_place(right_side, scratch[b]);
+      });
     }
 #pragma omp for schedule(static)
-    for (Eigen::Index row = 0; row < n; ++row)
-      for (int b = 0; b < round_size; ++b) {
-        const int* primitives = order.data() + (round_first + b) * block_width;
-        const double* solution = blocks[b].row(row).data();
-        const int columns = static_cast<int>(blocks[b].cols());
-        for (int c = 0; c < columns; ++c) strongest.offer(row, primitives[c], solution[c]);
-      }
+    for (Eigen::Index row = 0; row < n; ++row) {
+      errors.run([&] {
+        for (int b = 0; b < round_size; ++b) {
+          const int* primitives = order.data() + (round_first + b) * block_width;
+          const double* solution = blocks[b].row(row).data();
+          const int columns = static_cast<int>(blocks[b].cols());
+          for (int c = 0; c < columns; ++c) strongest.offer(row, primitives[c], solution[c]);
+        }
+      });
+    }
   }
+  errors.rethrow();
   return strongest.renormalised_by_vertex(permuted_row);
 }
 
