@@ -1,5 +1,8 @@
 #include "spheremesh/hierarchy_file.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -43,6 +46,7 @@ class Reader {
   }
   void take(void* out, size_t size) {
     if (size > bytes_.size() - offset_) throw InputError("hierarchy data is truncated");
+    if (size == 0) return;  // an empty array's data() may be null, which memcpy must not get
     std::memcpy(out, bytes_.data() + offset_, size);
     offset_ += size;
   }
@@ -109,11 +113,22 @@ CollapseHierarchy deserialize_hierarchy(const std::string& bytes, std::vector<in
       spheres.size() != 4 * nodes || h.children.size() >= n) {
     throw InputError("hierarchy data is inconsistent");
   }
+  const auto finite_and_not_negative = [](const auto& values) {
+    return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v) && v >= 0.0; });
+  };
+  const std::array<double, 3> options = {h.options.sigma, h.options.enrichment, h.options.point_pull};
+  if (!finite_and_not_negative(options) || h.options.target_spheres < 0 || !h.normalization.centre.allFinite() ||
+      !(std::isfinite(h.normalization.scale) && h.normalization.scale > 0.0) || !finite_and_not_negative(importance) ||
+      !std::all_of(spheres.begin(), spheres.end(), [](double v) { return std::isfinite(v); }) ||
+      std::any_of(h.collapse_cost.begin(), h.collapse_cost.end(), [](double v) { return std::isnan(v); })) {
+    throw InputError("hierarchy data holds an option, a scale, an importance or a sphere that is not a valid number");
+  }
   h.mesh.vertices = Eigen::Map<const Vertices>(vertices.data(), n, 3);
   h.mesh.triangles = Eigen::Map<const Triangles>(triangles.data(), triangles.size() / 3, 3);
   validate_mesh(h.mesh);
   h.importance = Eigen::Map<const Eigen::VectorXd>(importance.data(), n);
   h.node_spheres = Eigen::Map<const Spheres>(spheres.data(), nodes, 4);
+  if ((h.node_spheres.col(3).array() < 0.0).any()) throw InputError("hierarchy data holds a negative radius");
   h.parent.assign(nodes, -1);
   for (size_t k = 0; k < h.children.size(); ++k) {
     for (const int child : h.children[k]) {

@@ -13,7 +13,9 @@ std::string serialize_hierarchy(const CollapseHierarchy& hierarchy,
                                 const std::vector<int>& prepared_vertex);
 
 /// Inverse of serialize_hierarchy. Throws InputError on data that is not a hierarchy of this
-/// version, or is truncated or inconsistent.
+/// version, or is truncated or inconsistent (sizes, a node merged twice or before it exists, a
+/// vertex map out of range, a triangle out of range, a NaN, infinite or negative option,
+/// importance, radius or scale), so that whatever it returns can be used.
 CollapseHierarchy deserialize_hierarchy(const std::string& bytes, std::vector<int>& prepared_vertex);
 
 }  // namespace spheremesh
