@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "bindings.h"
 #include "spheremesh/decimation.h"
@@ -27,13 +28,32 @@ std::string shape_of(const py::array& array) {
   return out.str();
 }
 
-template <typename Matrix, typename Array>
-Matrix rows_from_array(const Array& array, const char* what, int columns) {
-  if (array.ndim() != 2 || array.shape(1) != columns) {
-    throw py::value_error(std::string(what) + " must be an (n, " + std::to_string(columns) +
-                          ") array, got shape " + shape_of(array));
+void require_shape(const py::array& array, const char* what, int columns) {
+  if (columns == 0 ? array.ndim() != 1 : array.ndim() != 2 || array.shape(1) != columns) {
+    throw py::value_error(std::string(what) + " must be an (n" +
+                          (columns ? ", " + std::to_string(columns) : std::string(",")) + ") array, got shape " +
+                          shape_of(array));
   }
-  return Eigen::Map<const Matrix>(array.data(), array.shape(0), columns);
+}
+
+// Copies the entries of `array` (dtype T) into `out`, each checked to lie in [minimum, limit).
+template <typename T>
+void copy_indices(const py::array& array, const char* what, int columns, long long minimum, long long limit, int* out) {
+  const auto typed = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(array);  // same dtype: layout only
+  const T* values = typed.data();
+  for (py::ssize_t i = 0; i < typed.size(); ++i) {
+    const T value = values[i];
+    const bool in_range = std::is_signed_v<T> ? static_cast<long long>(value) >= minimum && static_cast<long long>(value) < limit
+                                              : (minimum <= 0 || static_cast<unsigned long long>(value) >= static_cast<unsigned long long>(minimum)) &&
+                                                    static_cast<unsigned long long>(value) < static_cast<unsigned long long>(limit);
+    if (!in_range) {
+      const std::string where = columns ? "[" + std::to_string(i / columns) + ", " + std::to_string(i % columns) + "]"
+                                        : "[" + std::to_string(i) + "]";
+      throw py::value_error(std::string(what) + where + " = " + std::to_string(value) + " is not in [" +
+                            std::to_string(minimum) + ", " + std::to_string(limit) + ")");
+    }
+    out[i] = static_cast<int>(value);
+  }
 }
 
 /// Progress shared with another Python thread: the worker writes, the UI polls and cancels.
@@ -66,10 +86,11 @@ ProgressCallback progress_callback(const py::object& progress) {
   };
 }
 
-PythonHierarchy build(const DoubleArray& vertices, const IntArray& triangles, double sigma,
+PythonHierarchy build(const DoubleArray& vertices, const IndexArray& triangles, double sigma,
                       double enrichment, double point_pull, bool prevent_flips,
                       const py::object& progress) {
-  TriangleMesh mesh{vertices_from_array(vertices, "vertices"), triangles_from_array(triangles, "triangles")};
+  TriangleMesh mesh{vertices_from_array(vertices, "vertices"), {}};
+  mesh.triangles = triangles_from_array(triangles, "triangles", mesh.vertices.rows());
   DecimationOptions options;
   options.sigma = sigma;
   options.enrichment = enrichment;
@@ -109,11 +130,33 @@ PythonLevel level_of(const PythonHierarchy& h, int sphere_count, int refine, dou
 }  // namespace
 
 spheremesh::Vertices vertices_from_array(const DoubleArray& array, const char* what) {
-  return rows_from_array<Vertices>(array, what, 3);
+  require_shape(array, what, 3);
+  return Eigen::Map<const Vertices>(array.data(), array.shape(0), 3);
 }
 
-spheremesh::Triangles triangles_from_array(const IntArray& array, const char* what) {
-  return rows_from_array<Triangles>(array, what, 3);
+IndexRows index_rows_from_array(const IndexArray& array, const char* what, int columns, long long limit,
+                                long long minimum) {
+  require_shape(array, what, columns);
+  IndexRows rows(array.shape(0), std::max(columns, 1));
+  if (array.size() == 0) return rows;
+  const py::dtype dtype = array.dtype();
+  const char kind = dtype.kind();
+  const auto size = dtype.itemsize();
+  int* out = rows.data();
+  if (kind == 'i' && size == 1) copy_indices<int8_t>(array, what, columns, minimum, limit, out);
+  else if (kind == 'i' && size == 2) copy_indices<int16_t>(array, what, columns, minimum, limit, out);
+  else if (kind == 'i' && size == 4) copy_indices<int32_t>(array, what, columns, minimum, limit, out);
+  else if (kind == 'i' && size == 8) copy_indices<int64_t>(array, what, columns, minimum, limit, out);
+  else if (kind == 'u' && size == 1) copy_indices<uint8_t>(array, what, columns, minimum, limit, out);
+  else if (kind == 'u' && size == 2) copy_indices<uint16_t>(array, what, columns, minimum, limit, out);
+  else if (kind == 'u' && size == 4) copy_indices<uint32_t>(array, what, columns, minimum, limit, out);
+  else if (kind == 'u' && size == 8) copy_indices<uint64_t>(array, what, columns, minimum, limit, out);
+  else throw py::value_error(std::string(what) + " must hold integers, got dtype " + py::str(dtype).cast<std::string>());
+  return rows;
+}
+
+spheremesh::Triangles triangles_from_array(const IndexArray& array, const char* what, long long vertex_count) {
+  return index_rows_from_array(array, what, 3, vertex_count);
 }
 
 void bind_approximation(py::module_& m) {

@@ -12,7 +12,7 @@ using namespace spheremesh;
 
 void bind_geometry(py::module_& m) {
   m.def("boundary_mesh",
-        [](const DoubleArray& spheres, const IntArray& edges, const IntArray& triangles,
+        [](const DoubleArray& spheres, const IndexArray& edges, const IndexArray& triangles,
            int resolution) {
           const SphereMesh sphere_mesh = sphere_mesh_from_arrays(spheres, edges, triangles);
           BoundaryMesh boundary;
@@ -29,10 +29,10 @@ void bind_geometry(py::module_& m) {
 
   const ErrorSampling default_sampling;
   m.def("approximation_error",
-        [](const DoubleArray& input_vertices, const IntArray& input_triangles, const DoubleArray& spheres,
-           const IntArray& edges, const IntArray& triangles, int samples, int resolution) {
-          const TriangleMesh raw_input{vertices_from_array(input_vertices, "input_vertices"),
-                                       triangles_from_array(input_triangles, "input_triangles")};
+        [](const DoubleArray& input_vertices, const IndexArray& input_triangles, const DoubleArray& spheres,
+           const IndexArray& edges, const IndexArray& triangles, int samples, int resolution) {
+          TriangleMesh raw_input{vertices_from_array(input_vertices, "input_vertices"), {}};
+          raw_input.triangles = triangles_from_array(input_triangles, "input_triangles", raw_input.vertices.rows());
           const SphereMesh sphere_mesh = sphere_mesh_from_arrays(spheres, edges, triangles);
           ApproximationError error;
           {

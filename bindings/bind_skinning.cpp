@@ -15,7 +15,6 @@ using namespace spheremesh;
 
 namespace {
 
-using IndexRows = Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using WeightRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Caller vertices (the array the Hierarchy was built from) -> prepared vertices.
@@ -31,12 +30,12 @@ Vertices prepared_positions(const PythonHierarchy& h, const Vertices& caller) {
 }
 
 py::tuple weights_of(const SkinningSolver& solver, const DoubleArray& spheres,
-                     const IntArray& edges, const IntArray& triangles,
-                     const IntArray& vertex_sphere, const DoubleArray& vertices, int max_influences) {
+                     const IndexArray& edges, const IndexArray& triangles,
+                     const IndexArray& vertex_sphere, const DoubleArray& vertices, int max_influences) {
   SphereMeshLevel level;
   level.sphere_mesh = sphere_mesh_from_arrays(spheres, edges, triangles);
-  if (vertex_sphere.ndim() != 1) throw py::value_error("vertex_sphere must be an (n,) array");
-  level.vertex_sphere.assign(vertex_sphere.data(), vertex_sphere.data() + vertex_sphere.shape(0));
+  const IndexRows sphere_of = index_rows_from_array(vertex_sphere, "vertex_sphere", 0, level.sphere_mesh.spheres.rows());
+  level.vertex_sphere.assign(sphere_of.data(), sphere_of.data() + sphere_of.size());
   const Vertices positions = vertices_from_array(vertices, "vertices");
   SkinningWeights w;
   {
@@ -48,15 +47,14 @@ py::tuple weights_of(const SkinningSolver& solver, const DoubleArray& spheres,
 
 }  // namespace
 
-SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const IntArray& edges,
-                                   const IntArray& triangles) {
+SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const IndexArray& edges,
+                                   const IndexArray& triangles) {
   if (spheres.ndim() != 2 || spheres.shape(1) != 4)
     throw py::value_error("spheres must be a (k, 4) array");
-  if (edges.ndim() != 2 || edges.shape(1) != 2) throw py::value_error("edges must be an (e, 2) array");
   SphereMesh sphere_mesh;
   sphere_mesh.spheres = Eigen::Map<const Spheres>(spheres.data(), spheres.shape(0), 4);
-  sphere_mesh.edges = Eigen::Map<const Edges>(edges.data(), edges.shape(0), 2);
-  sphere_mesh.triangles = triangles_from_array(triangles, "triangles");
+  sphere_mesh.edges = index_rows_from_array(edges, "edges", 2, spheres.shape(0));
+  sphere_mesh.triangles = index_rows_from_array(triangles, "triangles", 3, spheres.shape(0));
   return sphere_mesh;
 }
 
@@ -71,16 +69,16 @@ void bind_skinning(py::module_& m) {
         "Refits every sphere of `hierarchy` to new positions of its input vertices.");
 
   m.def("control_primitive_count",
-        [](const DoubleArray& spheres, const IntArray& edges, const IntArray& triangles) {
+        [](const DoubleArray& spheres, const IndexArray& edges, const IndexArray& triangles) {
           return control_primitive_count(sphere_mesh_from_arrays(spheres, edges, triangles));
         },
         py::arg("spheres"), py::arg("edges"), py::arg("triangles"));
 
   py::class_<SkinningSolver>(m, "SkinningSolver",
                              "Screened-Laplacian skinning weights; factors the mesh once.")
-      .def(py::init([](const DoubleArray& vertices, const IntArray& triangles, double spread) {
-             TriangleMesh mesh{vertices_from_array(vertices, "vertices"),
-                               triangles_from_array(triangles, "triangles")};
+      .def(py::init([](const DoubleArray& vertices, const IndexArray& triangles, double spread) {
+             TriangleMesh mesh{vertices_from_array(vertices, "vertices"), {}};
+             mesh.triangles = triangles_from_array(triangles, "triangles", mesh.vertices.rows());
              py::gil_scoped_release release;
              return SkinningSolver(mesh, spread);
            }),
@@ -91,7 +89,7 @@ void bind_skinning(py::module_& m) {
            py::arg("vertex_sphere"), py::arg("vertices"), py::arg("max_influences") = 4);
 
   m.def("primitive_transforms",
-        [](const DoubleArray& spheres, const IntArray& edges, const IntArray& triangles,
+        [](const DoubleArray& spheres, const IndexArray& edges, const IndexArray& triangles,
            const DoubleArray& translations, const DoubleArray& rotations, const DoubleArray& scales) {
           const SphereMesh sphere_mesh = sphere_mesh_from_arrays(spheres, edges, triangles);
           if (rotations.ndim() != 2 || rotations.shape(1) != 4)
@@ -112,7 +110,7 @@ void bind_skinning(py::module_& m) {
         py::arg("rotations"), py::arg("scales"));
 
   m.def("blend_skin",
-        [](const DoubleArray& rest, const IntArray& primitives, const DoubleArray& weights,
+        [](const DoubleArray& rest, const IndexArray& primitives, const DoubleArray& weights,
            const DoubleArray& transforms) {
           if (primitives.ndim() != 2 || weights.ndim() != 2)
             throw py::value_error("primitives and weights must be (n, K) arrays");
@@ -120,7 +118,8 @@ void bind_skinning(py::module_& m) {
             throw py::value_error("transforms must be a (P, 3, 4) array");
           const Vertices rest_vertices = vertices_from_array(rest, "rest_vertices");
           SkinningWeights w;
-          w.primitives = Eigen::Map<const IndexRows>(primitives.data(), primitives.shape(0), primitives.shape(1));
+          // -1: an unused slot (weight 0).
+          w.primitives = index_rows_from_array(primitives, "primitives", primitives.shape(1), transforms.shape(0), -1);
           w.weights = Eigen::Map<const WeightRows>(weights.data(), weights.shape(0), weights.shape(1));
           const PrimitiveTransforms affine =
               Eigen::Map<const PrimitiveTransforms>(transforms.data(), transforms.shape(0), 12);

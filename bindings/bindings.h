@@ -4,6 +4,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <Eigen/Core>
+
 #include <string>
 #include <vector>
 
@@ -22,17 +24,28 @@ struct PythonHierarchy {
 };
 
 using DoubleArray = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;
-using IntArray = pybind11::array_t<int, pybind11::array::c_style | pybind11::array::forcecast>;
+/// Indices: any integer dtype, read as it is by index_rows_from_array (no cast that could wrap).
+using IndexArray = pybind11::array;
+using IndexRows = Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-/// Views a numpy array as #rows x `columns` without copying (after at most one dtype
-/// conversion); raises ValueError naming `what` and the shape found otherwise.
+/// Views a numpy array as #rows x 3 without copying (after at most one dtype conversion);
+/// raises ValueError naming `what` and the shape found otherwise.
 spheremesh::Vertices vertices_from_array(const DoubleArray& array, const char* what);
-spheremesh::Triangles triangles_from_array(const IntArray& array, const char* what);
+
+/// An (n, columns) array of indices (columns = 0: an (n,) array, read as n x 1) as ints, each
+/// in [minimum, limit). Raises ValueError naming `what` on a wrong shape, a dtype that is not
+/// an integer one (an empty array of any dtype is fine), or an entry out of range, e.g.
+/// "triangles[3, 1] = 4294967297 is not in [0, 4)": an int64 index is never wrapped to int32.
+IndexRows index_rows_from_array(const IndexArray& array, const char* what, int columns, long long limit,
+                                long long minimum = 0);
+
+/// Triangles of a mesh with `vertex_count` vertices, as index_rows_from_array.
+spheremesh::Triangles triangles_from_array(const IndexArray& array, const char* what, long long vertex_count);
 
 /// A sphere-mesh from (k, 4) spheres, (e, 2) wire edges and (t, 3) triangles; ValueError on a
-/// wrong shape.
-spheremesh::SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const IntArray& edges,
-                                               const IntArray& triangles);
+/// wrong shape or an index that is not a sphere's.
+spheremesh::SphereMesh sphere_mesh_from_arrays(const DoubleArray& spheres, const IndexArray& edges,
+                                               const IndexArray& triangles);
 
 void bind_approximation(pybind11::module_& module);
 void bind_skinning(pybind11::module_& module);

@@ -12,6 +12,7 @@ PACKAGES=(
   python3-dev python3-numpy python3.11-venv
   libgtest-dev googletest
   libmeshoptimizer-dev            # benchmarks only: the meshoptimizer baseline
+  clang libclang-rt-14-dev libomp-14-dev  # the sanitizer build and libFuzzer targets (tools/run_fuzzers.sh)
   blender                         # Debian's Blender 3.4, for the legacy add-on and its tests
   xvfb xauth                      # panel screenshots in a real window
   debootstrap                     # the Debian 13 and clean roots of the test matrix
