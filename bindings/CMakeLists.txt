@@ -42,7 +42,7 @@ target_link_libraries(_spheremesh PRIVATE spheremesh_core)
 set_target_properties(_spheremesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SPHEREMESH_ADDON_DIR})
 
 # Copy the add-on's Python package next to the module on every build.
-file(GLOB SPHEREMESH_ADDON_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/addon/*.py)
+file(GLOB_RECURSE SPHEREMESH_ADDON_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/addon/*.py)
 add_custom_target(sphere_meshes_addon ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/addon ${SPHEREMESH_ADDON_DIR}
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/_spheremesh.pyi ${SPHEREMESH_ADDON_DIR}/

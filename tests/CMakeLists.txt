@@ -90,6 +90,15 @@ if(SPHEREMESH_BUILD_PYTHON AND SPHEREMESH_BUILD_WHEELS)
             ${SPHEREMESH_WHEEL_DIR} ${PROJECT_VERSION})
 endif()
 
+# The add-on's Blender-free package (addon/core/): every tests/addon_core/test_*.py under plain
+# pytest in Debian's Python, as addon_core/<test>; no Blender and no native module.
+file(GLOB SPHEREMESH_ADDON_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/addon_core/test_*.py)
+foreach(test_script ${SPHEREMESH_ADDON_CORE_TESTS})
+  get_filename_component(test_name ${test_script} NAME_WE)
+  add_test(NAME addon_core/${test_name}
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${test_script})
+endforeach()
+
 # The Python module's own tests: every tests/python/test_*.py runs in the interpreter the module
 # is built for, importing it from the staged add-on.
 if(SPHEREMESH_BUILD_PYTHON)

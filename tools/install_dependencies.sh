@@ -10,6 +10,7 @@ PACKAGES=(
   cmake g++ make ccache
   libeigen3-dev libopenmesh-dev nlohmann-json3-dev libsuitesparse-dev
   python3-dev python3-numpy python3.11-venv
+  python3-pytest                  # the add-on's Blender-free tests (tests/addon_core/)
   libgtest-dev googletest
   libmeshoptimizer-dev            # benchmarks only: the meshoptimizer baseline
   blender                         # Debian's Blender 3.4, for the legacy add-on and its tests

@@ -64,8 +64,9 @@ def build_legacy_zip(addon, stubs, wheels, version, output_dir, scratch):
     (wheel,) = [w for w in wheels if f"-{LEGACY_PYTHON_TAG}-" in w.name]
     archive = scratch / f"sphere_meshes-legacy-{version}.zip"
     with zipfile.ZipFile(archive, "w", zipfile.ZIP_DEFLATED) as legacy, zipfile.ZipFile(wheel) as source:
-        for path in sorted(addon.glob("*.py")) + [stubs]:
-            legacy.write(path, f"sphere_meshes/{path.name}")
+        for path in sorted(addon.rglob("*.py")):
+            legacy.write(path, f"sphere_meshes/{path.relative_to(addon).as_posix()}")
+        legacy.write(stubs, f"sphere_meshes/{stubs.name}")
         for member in source.infolist():
             if ".dist-info/" in member.filename:
                 continue
