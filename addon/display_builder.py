@@ -2,17 +2,17 @@
 
 One collection per source object holds four objects, tagged with DISPLAY_PART: the spheres
 (red, one merged mesh of icospheres), the wire edges (yellow tubes), the triangles (blue) and the
-interpolated boundary surface (grey), the paper's colours. All are children of the source
-object, so they share its transform; their coordinates are the source mesh's local ones.
+interpolated boundary surface (grey), the paper's colours. Their coordinates are the
+hierarchy's, in world space; they are children of the source object, through the inverse of
+its matrix at the last fit, so they sit on the mesh and follow it when it moves.
 """
-import bmesh
 import bpy
 import numpy as np
+from mathutils import Matrix
 
-from . import mesh_arrays
-
-DISPLAY_PART = "sphere_meshes_display"
-SOURCE_PROPERTY = "sphere_meshes_source"  # on every object we make: the mesh it belongs to
+from . import mesh_arrays, session_state
+from .core.display_geometry import spheres_geometry, tubes_geometry
+from .core.names import DISPLAY_PART, SOURCE_PROPERTY
 
 COLOURS = {
     "spheres": (0.80, 0.08, 0.06, 1.0),
@@ -22,9 +22,6 @@ COLOURS = {
 }
 VISIBILITY_SETTING = {part: "show_" + part for part in ("spheres", "edges", "triangles")}
 VISIBILITY_SETTING["boundary"] = "show_boundary"
-
-TUBE_SIDES = 8
-TUBE_RADIUS = 0.25  # of the sphere radius at each end: thin enough to see the spheres through
 
 
 def material(part):
@@ -51,52 +48,6 @@ def material(part):
     return created
 
 
-def _unit_icosphere():
-    sphere = bmesh.new()
-    try:
-        bmesh.ops.create_icosphere(sphere, subdivisions=3, radius=1.0)
-        vertices = np.array([v.co for v in sphere.verts], dtype=np.float64)
-        triangles = np.array([[v.index for v in f.verts] for f in sphere.faces], dtype=np.int32)
-    finally:
-        sphere.free()
-    return vertices, triangles
-
-
-def spheres_geometry(spheres):
-    """Vertices and triangles of one icosphere per row (x, y, z, r) of the (k, 4) `spheres`."""
-    unit_vertices, unit_triangles = _unit_icosphere()
-    vertices = spheres[:, None, :3] + spheres[:, None, 3:4] * unit_vertices[None]
-    offsets = len(unit_vertices) * np.arange(len(spheres), dtype=np.int32)
-    triangles = unit_triangles[None] + offsets[:, None, None]
-    return vertices.reshape(-1, 3), triangles.reshape(-1, 3)
-
-
-def tubes_geometry(spheres, edges):
-    """Vertices and triangles of a tapered tube along each (i, j) row of `edges`."""
-    start, end = spheres[edges[:, 0], :3], spheres[edges[:, 1], :3]
-    axis = end - start
-    axis /= np.maximum(np.linalg.norm(axis, axis=1, keepdims=True), 1e-30)
-    # Any vector not parallel to the axis gives a frame around it.
-    helper = np.where(np.abs(axis[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
-    side_u = np.cross(axis, helper)
-    side_u /= np.linalg.norm(side_u, axis=1, keepdims=True)
-    side_v = np.cross(axis, side_u)
-    angles = np.linspace(0.0, 2.0 * np.pi, TUBE_SIDES, endpoint=False)
-    ring = np.cos(angles)[None, :, None] * side_u[:, None] + np.sin(angles)[None, :, None] * side_v[:, None]
-    radii = TUBE_RADIUS * spheres[edges, 3]  # (e, 2)
-    start_ring = start[:, None] + radii[:, 0, None, None] * ring
-    end_ring = end[:, None] + radii[:, 1, None, None] * ring
-    vertices = np.concatenate([start_ring, end_ring], axis=1)  # (e, 2 * sides, 3)
-    side = np.arange(TUBE_SIDES, dtype=np.int32)
-    following = (side + 1) % TUBE_SIDES
-    quads_as_triangles = np.concatenate([
-        np.stack([side, following, following + TUBE_SIDES], axis=1),
-        np.stack([side, following + TUBE_SIDES, side + TUBE_SIDES], axis=1)])
-    offsets = 2 * TUBE_SIDES * np.arange(len(edges), dtype=np.int32)
-    triangles = quads_as_triangles[None] + offsets[:, None, None]
-    return vertices.reshape(-1, 3), triangles.reshape(-1, 3)
-
-
 def _display_collection(source):
     settings = source.sphere_meshes
     collection = settings.display
@@ -113,6 +64,7 @@ def _add_part(collection, source, part, mesh):
     obj[DISPLAY_PART] = part
     obj[SOURCE_PROPERTY] = source
     obj.parent = source
+    obj.matrix_parent_inverse = Matrix(np.linalg.inv(session_state.fit_matrix(source)).tolist())
     obj.hide_select = True  # the artist grabs the rig's handles, not the display
     collection.objects.link(obj)
     return obj

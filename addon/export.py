@@ -1,14 +1,16 @@
 """Exporting a rigged mesh to glTF or FBX through Blender's own exporters.
 
 Only the mesh and its armature go out, deform bones only (every primitive bone hangs from the
-one deform root, so the skeleton has a single root); the handles stay behind.
+one deform root, so the skeleton has a single root); the handles stay behind. The exporters
+write into a staging folder beside the target, and the checked file is renamed into place
+(core/output_files.py).
 """
 import contextlib
-import os
 
 import bpy
 
-FORMATS = {"GLTF": ".glb", "FBX": ".fbx"}
+from .core import output_files
+
 INFLUENCE_LIMIT = 4  # what glTF's JOINTS_0/WEIGHTS_0 hold and game engines expect
 
 
@@ -56,28 +58,29 @@ def _influences_limited(context, source, limit):
 
 
 def export_rig(context, source, filepath, file_format, limit_influences):
-    """Writes `source` and its rig to `filepath` (file_format in FORMATS); with
-    limit_influences, at most four normalised influences per vertex."""
+    """Writes `source` and its rig to `filepath` (file_format "GLTF" or "FBX"); with
+    limit_influences, at most four normalised influences per vertex. Raises OSError (an
+    unwritable folder, the rename) or RuntimeError (the exporter's report, an incomplete file),
+    leaving no file behind."""
+    with output_files.staged(filepath) as staged_path:
+        _export(context, source, staged_path, file_format, limit_influences)
+
+
+def _export(context, source, filepath, file_format, limit_influences):
     rig = source.sphere_meshes.rig
-    if file_format == "GLTF":
-        with _selected_only(context, [source, rig]):
-            bpy.ops.export_scene.gltf(
+    with contextlib.ExitStack() as stack:
+        if file_format == "GLTF":
+            stack.enter_context(_selected_only(context, [source, rig]))
+            result = bpy.ops.export_scene.gltf(
                 filepath=filepath, export_format="GLB" if filepath.lower().endswith(".glb") else "GLTF_SEPARATE",
                 use_selection=True, export_skins=True, export_def_bones=True,
                 export_all_influences=not limit_influences, export_animations=False, export_apply=False)
-        return
-    with contextlib.ExitStack() as stack:
-        mesh_object = stack.enter_context(_influences_limited(context, source, INFLUENCE_LIMIT)) if limit_influences else source
-        stack.enter_context(_selected_only(context, [mesh_object, rig]))
-        bpy.ops.export_scene.fbx(
-            filepath=filepath, use_selection=True, object_types={"ARMATURE", "MESH"},
-            use_armature_deform_only=True, add_leaf_bones=False, bake_anim=False,
-            primary_bone_axis="Y", secondary_bone_axis="X")
-
-
-def with_extension(filepath, file_format):
-    """`filepath` ending in the format's extension (.glb/.gltf kept for glTF)."""
-    root, extension = os.path.splitext(filepath)
-    if file_format == "GLTF" and extension.lower() in (".glb", ".gltf"):
-        return filepath
-    return (root if extension.lower() in FORMATS.values() else filepath) + FORMATS[file_format]
+        else:
+            mesh_object = stack.enter_context(_influences_limited(context, source, INFLUENCE_LIMIT)) if limit_influences else source
+            stack.enter_context(_selected_only(context, [mesh_object, rig]))
+            result = bpy.ops.export_scene.fbx(
+                filepath=filepath, use_selection=True, object_types={"ARMATURE", "MESH"},
+                use_armature_deform_only=True, add_leaf_bones=False, bake_anim=False,
+                primary_bone_axis="Y", secondary_bone_axis="X")
+    if result != {"FINISHED"}:
+        raise output_files.OutputError(f"Blender's {file_format} exporter stopped ({', '.join(sorted(result))})")

@@ -2,6 +2,8 @@
 import bpy
 import numpy as np
 
+from .core import topology
+
 
 def vertex_positions(mesh):
     """(#V, 3) float64 vertex positions in the object's local space."""
@@ -32,6 +34,32 @@ def deformed_positions(obj, depsgraph):
         return vertex_positions(mesh)
     finally:
         evaluated.to_mesh_clear()
+
+
+def face_topology(mesh):
+    """The core.topology fingerprint of the mesh's faces."""
+    sizes = np.empty(len(mesh.polygons), dtype=np.int32)
+    mesh.polygons.foreach_get("loop_total", sizes)
+    corners = np.empty(len(mesh.loops), dtype=np.int32)
+    mesh.loops.foreach_get("vertex_index", corners)
+    return topology.fingerprint(len(mesh.vertices), sizes, corners)
+
+
+class WorldMesh:
+    """An object's mesh as the viewport shows it (its modifiers evaluated), in world space:
+    vertices (#V, 3) float64, triangles (#T, 3) int32 outward (a mirroring transform's winding
+    turned back), the topology fingerprint, and the 4x4 object matrix they were taken under."""
+
+    def __init__(self, obj, depsgraph):
+        evaluated = obj.evaluated_get(depsgraph)
+        mesh = evaluated.to_mesh()
+        try:
+            self.matrix_world = np.array(evaluated.matrix_world, dtype=np.float64)
+            self.vertices = topology.world_positions(vertex_positions(mesh), self.matrix_world)
+            self.triangles = topology.world_triangles(triangles(mesh), self.matrix_world)
+            self.topology = face_topology(mesh)
+        finally:
+            evaluated.to_mesh_clear()
 
 
 def new_mesh(name, vertices, triangles=None, edges=None, smooth=False):

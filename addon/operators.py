@@ -1,10 +1,13 @@
-"""The operators of CONTRACT.md (approximate, build_rig, set_level) and the panel's others.
+"""The operators of the scripting interface (approximate, build_rig, set_level) and the panel's others.
 
 Each checks its inputs first and reports an error with {'CANCELLED'} before changing anything;
 native errors (ValueError from bad input) become reports. All are undoable: the data they
 change is Blender data, and the hierarchy's bytes follow undo (session_state.py).
+
+They work on the mesh as the viewport shows it: its modifiers evaluated (the rig's own
+excepted), in world space (docs/addon.md, "The object as the artist sees it").
 """
-import os
+import contextlib
 import threading
 
 import bpy
@@ -12,8 +15,10 @@ from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, St
 from bpy_extras.io_utils import ExportHelper
 
 from . import display_builder, export, levels, mesh_arrays, rig_builder, session_state
+from .core import modifier_stack, output_files, topology
+from .core.names import MODIFIER_NAME, SOURCE_PROPERTY
+from .core.validation import first_problem
 from .native import _spheremesh
-from .display_builder import SOURCE_PROPERTY
 
 
 def source_object(context):
@@ -50,6 +55,61 @@ def mesh_problem(obj):
     return None
 
 
+def shared_mesh_problem(obj):
+    """Why the mesh data of `obj` cannot take a session (vertex groups and rest shape live on
+    the mesh, so a mesh shared with other objects would be overwritten for all), or None."""
+    users = sorted(other.name for other in bpy.data.objects if other.data == obj.data)
+    if len(users) < 2:
+        return None
+    return (f"Mesh '{obj.data.name}' is shared by {len(users)} objects ({', '.join(users)}): its vertex "
+            f"groups and shape would change in all of them; give '{obj.name}' its own copy first "
+            f"(Object > Relations > Make Single User > Object & Data)")
+
+
+@contextlib.contextmanager
+def rig_modifier_off(source):
+    """The rig's own Armature modifier hidden from the viewport for the block: what the
+    sphere-mesh approximates is the mesh at rest."""
+    modifiers = [m for m in source.modifiers if m.name == MODIFIER_NAME and m.show_viewport]
+    for modifier in modifiers:
+        modifier.show_viewport = False
+    try:
+        yield
+    finally:
+        for modifier in modifiers:
+            modifier.show_viewport = True
+
+
+def world_mesh_at_rest(context, source):
+    """The mesh as the viewport shows it, the rig left out (mesh_arrays.WorldMesh)."""
+    with rig_modifier_off(source):
+        return mesh_arrays.WorldMesh(source, context.evaluated_depsgraph_get())
+
+
+def topology_problem(source, session, world_mesh):
+    """Why the session's per-vertex maps do not fit the mesh any more (vertices or faces added,
+    deleted or reconnected since Compute), or None."""
+    if session_state.topology_at_compute(source) == world_mesh.topology:
+        return None
+    then, now = len(session.hierarchy.prepared_vertex), len(world_mesh.vertices)
+    counts = f" ({then} vertices then, {now} now)" if then != now else ""
+    return (f"'{source.name}' has changed since Compute: vertices or faces were added, deleted or "
+            f"reconnected{counts}; press Compute again")
+
+
+def modifiers_to_apply(source):
+    """The enabled modifiers the rig needs applied to the mesh (core.modifier_stack), top first."""
+    enabled = [m for m in source.modifiers if m.show_viewport and m.name != MODIFIER_NAME]
+    return enabled[:modifier_stack.leading_count_to_apply([m.type for m in enabled])]
+
+
+def apply_modifiers(context, source, modifiers):
+    """Applies `modifiers` (the top of the stack, in order) to the mesh of `source`."""
+    with context.temp_override(object=source, active_object=source):
+        for modifier in modifiers:
+            bpy.ops.object.modifier_apply(modifier=modifier.name)
+
+
 class _SessionOperator:
     """Poll shared by the operators that work on an object's sphere-mesh session."""
 
@@ -79,9 +139,10 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
     bl_label = "Compute Sphere-Mesh"
     bl_options = {"REGISTER", "UNDO"}
 
-    spheres: IntProperty(name="Spheres", default=50, min=1)
-    sigma: FloatProperty(name="σ", default=1.0, min=0.0)
-    enrichment: FloatProperty(name="Enrichment", default=0.0, min=0.0, max=1.0)
+    # Soft limits only: a value out of range is refused with a report, never clamped.
+    spheres: IntProperty(name="Spheres", default=50, soft_min=1, soft_max=500)
+    sigma: FloatProperty(name="σ", default=1.0, soft_min=0.0, soft_max=10.0)
+    enrichment: FloatProperty(name="Enrichment", default=0.0, soft_min=0.0, soft_max=1.0)
 
     @classmethod
     def poll(cls, context):
@@ -92,22 +153,31 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         return True
 
     def _inputs(self, context):
-        """(source, vertices, triangles) or None after reporting what is wrong."""
+        """(source, its WorldMesh) or None after reporting what is wrong."""
         source = owned_source(context)
-        problem = mesh_problem(source)
-        if problem is None and self.spheres > len(source.data.vertices):
-            problem = (f"{self.spheres} spheres asked but '{source.name}' has only "
-                       f"{len(source.data.vertices)} vertices")
+        problem = (mesh_problem(source) or shared_mesh_problem(source)
+                   or first_problem({"spheres": self.spheres, "sigma": self.sigma, "enrichment": self.enrichment}))
+        world_mesh = None if problem else world_mesh_at_rest(context, source)
+        problem = problem or self._world_mesh_problem(source, world_mesh)
         if problem:
             self.report({"ERROR"}, problem)
             return None
-        return source, mesh_arrays.vertex_positions(source.data), mesh_arrays.triangles(source.data)
+        return source, world_mesh
+
+    def _world_mesh_problem(self, source, world_mesh):
+        if not topology.is_invertible(world_mesh.matrix_world):
+            return f"'{source.name}' is scaled to zero along an axis: it has no volume to approximate"
+        if len(world_mesh.triangles) == 0:
+            return f"Mesh '{source.name}' has no faces to approximate (after its modifiers)"
+        if self.spheres > len(world_mesh.vertices):
+            return f"{self.spheres} spheres asked but '{source.name}' has only {len(world_mesh.vertices)} vertices"
+        return None
 
     def _hierarchy_options(self):
         """The engine's options, copied out of the operator's properties."""
         return {"sigma": self.sigma, "enrichment": self.enrichment}
 
-    def _finish(self, source, hierarchy):
+    def _finish(self, source, hierarchy, world_mesh):
         if not hierarchy.min_spheres <= self.spheres <= hierarchy.max_spheres:
             self.report({"ERROR"}, f"'{source.name}' can be approximated with {hierarchy.min_spheres} "
                                    f"to {hierarchy.max_spheres} spheres, not {self.spheres}")
@@ -115,7 +185,7 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         settings = source.sphere_meshes
         settings.spheres, settings.sigma, settings.enrichment = self.spheres, self.sigma, self.enrichment
         rig_builder.remove_rig(source)  # its weights belong to the old hierarchy
-        session_state.start_session(source, hierarchy)
+        session_state.start_session(source, hierarchy, world_mesh.topology, world_mesh.matrix_world)
         levels.show_level(source, session_state.session_of(source), self.spheres)
         if hierarchy.report:
             self.report({"INFO"}, hierarchy.report)
@@ -125,13 +195,13 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         inputs = self._inputs(context)
         if inputs is None:
             return {"CANCELLED"}
-        source, vertices, triangles = inputs
+        source, world_mesh = inputs
         try:
-            hierarchy = _spheremesh.Hierarchy(vertices, triangles, **self._hierarchy_options())
+            hierarchy = _spheremesh.Hierarchy(world_mesh.vertices, world_mesh.triangles, **self._hierarchy_options())
         except ValueError as error:
             self.report({"ERROR"}, f"'{source.name}': {error}")
             return {"CANCELLED"}
-        return self._finish(source, hierarchy)
+        return self._finish(source, hierarchy, world_mesh)
 
     # In the UI the build runs in a thread (the engine releases the GIL) while a timer polls
     # its progress; Esc cancels it. Scripts in `blender -b` take the synchronous execute().
@@ -141,14 +211,15 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         inputs = self._inputs(context)
         if inputs is None:
             return {"CANCELLED"}
-        self._source_name = inputs[0].name
+        self._source_name, self._world_mesh = inputs[0].name, inputs[1]
         self._area = context.area  # modal() runs from timer events, which carry no area
         self._progress = _spheremesh.Progress()
         self._outcome = {}
         # The thread gets copies: an operator's properties are Blender data, not to be read
         # off the main thread.
-        self._thread = threading.Thread(target=self._build, args=(*inputs[1:], self._hierarchy_options()),
-                                        daemon=True)
+        self._thread = threading.Thread(target=self._build, daemon=True,
+                                        args=(self._world_mesh.vertices, self._world_mesh.triangles,
+                                              self._hierarchy_options()))
         self._thread.start()
         window_manager = context.window_manager
         self._timer = window_manager.event_timer_add(0.1, window=context.window)
@@ -184,7 +255,7 @@ class SPHERE_MESHES_OT_approximate(_SessionOperator, bpy.types.Operator):
         if error is not None or source is None:
             self.report({"ERROR"}, f"'{self._source_name}': {error or 'the object was deleted'}")
             return {"CANCELLED"}
-        return self._finish(source, self._outcome["hierarchy"])
+        return self._finish(source, self._outcome["hierarchy"], self._world_mesh)
 
     def _end_modal(self, context):
         context.window_manager.event_timer_remove(self._timer)
@@ -204,6 +275,22 @@ class SPHERE_MESHES_OT_build_rig(_SessionOperator, bpy.types.Operator):
         source, session = self.session(context)
         if session is None:
             return {"CANCELLED"}
+        to_apply = modifiers_to_apply(source)
+        names = ", ".join(m.name for m in to_apply)
+        problem = (levels.settings_problem(source.sphere_meshes) or shared_mesh_problem(source)
+                   or topology_problem(source, session, world_mesh_at_rest(context, source)))
+        if problem is None and to_apply and source.data.shape_keys is not None:
+            problem = (f"'{source.name}' has shape keys, so Blender cannot apply its modifiers {names}, "
+                       f"which the rig needs applied: apply or remove the shape keys first")
+        if problem:
+            self.report({"ERROR"}, problem)
+            return {"CANCELLED"}
+        if to_apply:
+            # The vertices these modifiers make need weights of their own (core/modifier_stack.py).
+            rig_builder.remove_rig(source)
+            apply_modifiers(context, source, to_apply)
+            self.report({"WARNING"}, f"Applied the modifiers {names} of '{source.name}' to its mesh, so that "
+                                     f"every vertex it shows gets its own weights (Undo brings them back)")
         try:
             levels.rig_level(source, session)
         except ValueError as error:
@@ -218,29 +305,34 @@ class SPHERE_MESHES_OT_set_level(_SessionOperator, bpy.types.Operator):
     bl_label = "Switch Level"
     bl_options = {"REGISTER", "UNDO"}
 
-    spheres: IntProperty(name="Spheres", default=50, min=1)
+    spheres: IntProperty(name="Spheres", default=50, soft_min=1)
 
     def execute(self, context):
         source, session = self.session(context)
         if session is None:
             return {"CANCELLED"}
         hierarchy = session.hierarchy
-        if not hierarchy.min_spheres <= self.spheres <= hierarchy.max_spheres:
-            self.report({"ERROR"}, f"Levels of '{source.name}' have {hierarchy.min_spheres} to "
-                                   f"{hierarchy.max_spheres} spheres, not {self.spheres}")
+        problem = (levels.settings_problem(source.sphere_meshes) or shared_mesh_problem(source)
+                   or topology_problem(source, session, world_mesh_at_rest(context, source)))
+        if problem is None and not hierarchy.min_spheres <= self.spheres <= hierarchy.max_spheres:
+            problem = (f"Levels of '{source.name}' have {hierarchy.min_spheres} to "
+                       f"{hierarchy.max_spheres} spheres, not {self.spheres}")
+        if problem:
+            self.report({"ERROR"}, problem)
             return {"CANCELLED"}
         rigged = source.sphere_meshes.rig is not None
-        shape = rig_deformed_positions(context, source) if rigged else mesh_arrays.vertex_positions(source.data)
+        shown = mesh_arrays.WorldMesh(source, context.evaluated_depsgraph_get())  # posed, if rigged
         try:
-            _spheremesh.refit(hierarchy, shape)
+            _spheremesh.refit(hierarchy, shown.vertices)
         except ValueError as error:
             self.report({"ERROR"}, f"'{source.name}': {error}")
             return {"CANCELLED"}
-        session_state.store_hierarchy(source, session)
+        session_state.store_hierarchy(source, session, shown.matrix_world)
         if rigged:
             # The posed shape becomes the rest shape of the new level's rig: nothing moves.
+            rest = rig_deformed_positions(context, source)
             rig_builder.remove_rig(source)
-            mesh_arrays.set_vertex_positions(source.data, shape)
+            mesh_arrays.set_vertex_positions(source.data, rest)
         levels.show_level(source, session, self.spheres)
         if rigged:
             levels.rig_level(source, session)
@@ -250,7 +342,7 @@ class SPHERE_MESHES_OT_set_level(_SessionOperator, bpy.types.Operator):
 def rig_deformed_positions(context, source):
     """The mesh's vertices as the rig poses them, other modifiers left out (their effect must
     not be baked into the rest shape)."""
-    others = [m for m in source.modifiers if m.name != rig_builder.MODIFIER_NAME and m.show_viewport]
+    others = [m for m in source.modifiers if m.name != MODIFIER_NAME and m.show_viewport]
     for modifier in others:
         modifier.show_viewport = False
     try:
@@ -305,7 +397,7 @@ class SPHERE_MESHES_OT_export(_SessionOperator, bpy.types.Operator, ExportHelper
                                    default=True)
 
     def invoke(self, context, event):
-        self.filepath = export.with_extension(bpy.path.clean_name(source_object(context).name), self.file_format)
+        self.filepath = output_files.with_extension(bpy.path.clean_name(source_object(context).name), self.file_format)
         context.window_manager.fileselect_add(self)
         return {"RUNNING_MODAL"}
 
@@ -315,17 +407,17 @@ class SPHERE_MESHES_OT_export(_SessionOperator, bpy.types.Operator, ExportHelper
             self.report({"ERROR"}, f"'{source.name}' has no rig to export: press Build Rig first")
             return {"CANCELLED"}
         chosen = bpy.path.abspath(self.filepath)
-        if os.path.isdir(chosen) or not os.path.basename(chosen):  # it would write FOLDER/.glb
-            self.report({"ERROR"}, f"Could not export '{source.name}': {chosen} is a folder: choose a file name")
+        problem = output_files.target_problem(chosen)
+        if problem:
+            self.report({"ERROR"}, f"Could not export '{source.name}': {problem}")
             return {"CANCELLED"}
-        filepath = export.with_extension(chosen, self.file_format)
-        folder = os.path.dirname(filepath) or "."
-        if not os.path.isdir(folder):
-            self.report({"ERROR"}, f"Could not export '{source.name}': folder {folder} does not exist")
-            return {"CANCELLED"}
+        filepath = output_files.with_extension(chosen, self.file_format)
         try:
             export.export_rig(context, source, filepath, self.file_format, self.limit_influences)
-        except (OSError, RuntimeError) as error:  # an unwritable path, or the exporter's report
+        except OSError as error:  # an unwritable folder, or the rename into place
+            self.report({"ERROR"}, f"Could not export '{source.name}' to {filepath}: {error.strerror or error}")
+            return {"CANCELLED"}
+        except RuntimeError as error:  # the exporter's report, or an incomplete file (OutputError)
             self.report({"ERROR"}, f"Could not export '{source.name}' to {filepath}: {error}")
             return {"CANCELLED"}
         self.report({"INFO"}, f"Exported '{source.name}' to {filepath}")

@@ -1,7 +1,7 @@
 """The "Sphere Meshes" tab of the 3D View's sidebar (N-panel)."""
 import bpy
 
-from . import operators, session_state
+from . import levels, operators, session_state
 
 
 class SPHERE_MESHES_PT_main(bpy.types.Panel):
@@ -43,6 +43,9 @@ class SPHERE_MESHES_PT_main(bpy.types.Panel):
 
         rig = layout.column(align=True)
         rig.prop(settings, "max_influences")
+        problem = levels.settings_problem(settings)
+        if problem:
+            rig.label(text=problem, icon="ERROR")
         rig.operator(operators.SPHERE_MESHES_OT_build_rig.bl_idname, icon="ARMATURE_DATA")
         if settings.rig is not None:
             rig.operator(operators.SPHERE_MESHES_OT_remove_rig.bl_idname, icon="X")

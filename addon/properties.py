@@ -1,7 +1,9 @@
 """Per-object settings of a sphere-mesh session, saved with the .blend.
 
 The hierarchy itself is stored next to these as a bytes custom property (session_state.py);
-this group holds what the artist chose and which level is shown.
+this group holds what the artist chose and which level is shown. Numeric settings have soft
+limits only (the UI's range): Blender's hard limits would clamp a script's value silently, so
+the operators check them against core.validation's ranges and refuse a value outside.
 """
 import bpy
 from bpy.props import BoolProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
@@ -27,10 +29,15 @@ def _update_visibility(settings, context):
     display_builder.apply_visibility(settings)
 
 
+def _can_rebuild(settings):
+    # An update callback cannot report: a bad value is shown by the panel and refused by the operators.
+    return settings.current_level and levels.settings_problem(settings) is None
+
+
 def _build_boundary(settings):
     source = settings.id_data
     session = session_state.session_of(source)
-    if session is not None and settings.current_level:
+    if session is not None and _can_rebuild(settings):
         levels.show_boundary(source, session)
 
 
@@ -50,7 +57,7 @@ def _update_fit_to_mesh(settings, context):
     # The shown level (and its rig) become the fitted or the plain one at once.
     source = settings.id_data
     session = session_state.session_of(source)
-    if session is None or not settings.current_level:
+    if session is None or not _can_rebuild(settings):
         return
     levels.show_level(source, session, settings.current_level)
     if settings.rig is not None:
@@ -60,13 +67,13 @@ def _update_fit_to_mesh(settings, context):
 class SphereMeshSettings(bpy.types.PropertyGroup):
     # What to compute.
     spheres: IntProperty(name="Spheres", description="Number of spheres of the approximation",
-                         default=50, min=1, soft_max=500)
+                         default=50, soft_min=1, soft_max=500)
     sigma: FloatProperty(name="σ", description="Importance of curvature (paper §3.2); 0 = area only",
-                         default=1.0, min=0.0, soft_max=10.0)
+                         default=1.0, soft_min=0.0, soft_max=10.0)
     enrichment: FloatProperty(name="Enrichment",
                               description="Neighbourhood enrichment distance, as a fraction of the "
                                           "bounding-box diagonal (0 = off)",
-                              default=0.0, min=0.0, max=1.0, precision=3)
+                              default=0.0, soft_min=0.0, soft_max=1.0, precision=3)
     fit_to_mesh: BoolProperty(name="Fit to Mesh",
                               description="Move each level's spheres to fit the mesh more closely, as "
                                           "the command line does by default but without its peak "
@@ -75,11 +82,12 @@ class SphereMeshSettings(bpy.types.PropertyGroup):
                               default=False, update=_update_fit_to_mesh)
     max_influences: IntProperty(name="Max Influences",
                                 description="Control primitives per vertex in the rig's weights",
-                                default=4, min=1, max=16)
+                                default=4, soft_min=1, soft_max=16)
     boundary_resolution: IntProperty(name="Surface Resolution",
                                      description="Grid cells along the longest side for the "
                                                  "interpolated surface display",
-                                     default=32, min=8, max=256, update=_update_boundary_resolution)
+                                     default=32, soft_min=8, soft_max=256,
+                                     update=_update_boundary_resolution)
 
     # The session's state: written by the operators, shown read-only.
     session_key: StringProperty(name="Session", description="Identifies the stored hierarchy")

@@ -5,26 +5,20 @@ An Armature object with a root bone and one deform bone per control primitive, n
 skinning solver's order); one Empty handle per sphere (drawn as a sphere of its radius) that the
 artist moves, rotates and scales; sphere bones copy their handle's transform, edge bones
 stretch from one handle to the other, triangle bones sit at their handles' centroid and turn
-with them. The mesh gets one vertex group per deform bone and an Armature modifier.
-"""
-import re
+with them. The mesh gets one vertex group per deform bone and an Armature modifier, last in
+its stack.
 
+The bones and handles are in the hierarchy's world coordinates, and the armature object sits
+at the placement (session_state.placement: identity unless the mesh moved since the last fit),
+so its rest pose lies on the mesh whatever the mesh's transform: the Armature modifier deforms
+in the armature's space, through any scale, rotation or mirror of the mesh object.
+"""
 import bpy
 import numpy as np
+from mathutils import Matrix
 
-from .display_builder import SOURCE_PROPERTY
-
-SPHERE_PROPERTY = "sphere_meshes_sphere"  # CONTRACT.md: on each handle, its sphere's index
-MODIFIER_NAME = "Sphere Meshes Rig"
-ROOT_BONE = "root"
-PRIMITIVE_GROUP = re.compile(r"^(sphere|edge|triangle)\.\d+$")
-
-
-def primitive_names(sphere_count, edge_count, triangle_count):
-    """Bone and vertex-group names of the control primitives, in the solver's order."""
-    return ([f"sphere.{i:03d}" for i in range(sphere_count)]
-            + [f"edge.{i:03d}" for i in range(edge_count)]
-            + [f"triangle.{i:03d}" for i in range(triangle_count)])
+from .core.names import MODIFIER_NAME, PRIMITIVE_GROUP, ROOT_BONE, SOURCE_PROPERTY, SPHERE_PROPERTY, primitive_names
+from .core.vertex_weights import entries_by_group
 
 
 def remove_rig(source):
@@ -122,28 +116,22 @@ def _add_handles(source, rig, spheres, collection, min_length):
 
 
 def write_weights(obj, group_names, influence_indices, influence_weights):
-    """Adds one vertex group per name and writes the (#V, m) influences (primitive indices into
+    """Adds one vertex group per name and writes the (#V, m) influences (indices into
     group_names, weights; entries with index < 0 or weight <= 0 are skipped). Blender has no
     bulk setter for weights; one VertexGroup.add per entry, sorted by group, measured faster
     than a bmesh pass (which also copies the whole mesh twice)."""
+    bounds, vertex_list, weight_list = entries_by_group(influence_indices, influence_weights, len(group_names))
     groups = [obj.vertex_groups.new(name=name) for name in group_names]
-    indices = np.asarray(influence_indices, dtype=np.int64)
-    weights = np.asarray(influence_weights, dtype=np.float64)
-    vertices = np.broadcast_to(np.arange(len(indices))[:, None], indices.shape)
-    used = (indices >= 0) & (weights > 0.0)
-    indices, vertices, weights = indices[used], vertices[used], weights[used]
-    order = np.argsort(indices, kind="stable")
-    bounds = np.searchsorted(indices[order], np.arange(len(groups) + 1)).tolist()
-    vertex_list, weight_list = vertices[order].tolist(), weights[order].tolist()
     for group, begin, end in zip(groups, bounds[:-1], bounds[1:]):
         add = group.add
         for entry in range(begin, end):
             add((vertex_list[entry],), weight_list[entry], "REPLACE")
 
 
-def build_rig(source, spheres, edges, triangles, influence_indices, influence_weights):
+def build_rig(source, spheres, edges, triangles, influence_indices, influence_weights, placement):
     """Replaces the rig of `source` with one for the level (spheres (k, 4), edges (e, 2),
-    triangles (t, 3), in the mesh's local space) and the solver's (#V, m) influences.
+    triangles (t, 3), in the hierarchy's world coordinates), the (#V, m) influences of the
+    mesh's vertices, and the armature object at the 4x4 `placement`.
     Must be called in Object mode. Returns the Armature object."""
     spheres = np.asarray(spheres, dtype=np.float64).reshape(-1, 4)
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
@@ -155,7 +143,7 @@ def build_rig(source, spheres, edges, triangles, influence_indices, influence_we
 
     collection = source.users_collection[0] if source.users_collection else bpy.context.scene.collection
     rig = bpy.data.objects.new(source.name + " Sphere Rig", bpy.data.armatures.new(source.name + " Sphere Rig"))
-    rig.matrix_world = source.matrix_world
+    rig.matrix_world = Matrix(np.asarray(placement, dtype=np.float64).tolist())
     rig.data.display_type = "STICK"
     rig.show_in_front = True
     rig[SOURCE_PROPERTY] = source

@@ -1,7 +1,9 @@
 """The native hierarchy of each sphere-mesh session, cached in memory and saved in the .blend.
 
 The object's settings hold a session key and a revision; the hierarchy's bytes sit in the
-object's custom property HIERARCHY_PROPERTY. The in-memory cache is trusted only while its
+object's custom property HIERARCHY_PROPERTY, beside the fingerprint of the topology it was
+computed from (TOPOLOGY_PROPERTY) and the world matrix its coordinates were taken under
+(FIT_MATRIX_PROPERTY: the hierarchy is in world space). The in-memory cache is trusted only while its
 revision matches the object's, so undo, redo and reopening a file all fall back to the saved
 bytes. The skinning solver is factored once per session and survives revisions (its matrix
 depends only on the mesh it was made from, never on the level).
@@ -9,11 +11,11 @@ depends only on the mesh it was made from, never on the level).
 import uuid
 
 import bpy
+import numpy as np
 from bpy.app.handlers import persistent
 
+from .core.names import FIT_MATRIX_PROPERTY, HIERARCHY_PROPERTY, TOPOLOGY_PROPERTY
 from .native import _spheremesh
-
-HIERARCHY_PROPERTY = "sphere_meshes_hierarchy"
 
 
 class Session:
@@ -58,24 +60,49 @@ def _save_hierarchy_bytes(obj, hierarchy):
         raise RuntimeError(f"Blender kept {len(obj[HIERARCHY_PROPERTY])} of the hierarchy's {len(data)} bytes")
 
 
-def start_session(obj, hierarchy):
-    """Makes `hierarchy` the object's new session (a fresh key: nothing of an older one is kept)."""
+def _save_fit_matrix(obj, matrix_world):
+    obj[FIT_MATRIX_PROPERTY] = [float(x) for row in matrix_world for x in row]
+
+
+def fit_matrix(obj):
+    """The 4x4 world matrix of `obj` when its hierarchy was last fitted (identity if unknown)."""
+    stored = obj.get(FIT_MATRIX_PROPERTY)
+    return np.identity(4) if stored is None else np.array(stored, dtype=np.float64).reshape(4, 4)
+
+
+def placement(obj):
+    """The 4x4 matrix taking the hierarchy's world coordinates to where the mesh is now: the
+    object's transform since the last fit (identity if it did not move)."""
+    return np.array(obj.matrix_world, dtype=np.float64) @ np.linalg.inv(fit_matrix(obj))
+
+
+def topology_at_compute(obj):
+    """The topology fingerprint stored at Compute (core.topology), None for none."""
+    return obj.get(TOPOLOGY_PROPERTY)
+
+
+def start_session(obj, hierarchy, topology, matrix_world):
+    """Makes `hierarchy` the object's new session (a fresh key: nothing of an older one is
+    kept), computed from a mesh of fingerprint `topology` under `matrix_world`."""
     settings = obj.sphere_meshes
     settings.session_key = uuid.uuid4().hex
     settings.revision = 1
     settings.min_spheres = hierarchy.min_spheres
     settings.max_spheres = hierarchy.max_spheres
     _save_hierarchy_bytes(obj, hierarchy)
+    obj[TOPOLOGY_PROPERTY] = topology
+    _save_fit_matrix(obj, matrix_world)
     _sessions[settings.session_key] = Session(settings.revision, hierarchy)
 
 
-def store_hierarchy(obj, session):
-    """Saves the session's hierarchy after it changed in place (e.g. a refit)."""
+def store_hierarchy(obj, session, matrix_world):
+    """Saves the session's hierarchy after it was refitted in place to the mesh under `matrix_world`."""
     settings = obj.sphere_meshes
     settings.revision += 1
     session.revision = settings.revision
     session.last_level = None
     _save_hierarchy_bytes(obj, session.hierarchy)
+    _save_fit_matrix(obj, matrix_world)
 
 
 def level(session, sphere_count, fitted):

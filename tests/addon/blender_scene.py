@@ -91,6 +91,12 @@ def evaluated_positions(obj):
     return positions.reshape(-1, 3)
 
 
+def world_positions(obj):
+    """(n, 3) float64 evaluated vertex positions of `obj` in world space."""
+    matrix = np.array(obj.matrix_world, dtype=np.float64)
+    return evaluated_positions(obj) @ matrix[:3, :3].T + matrix[:3, 3]
+
+
 def vertex_group_weights(obj):
     """(n, #groups) dense weight matrix of the object's vertex groups."""
     weights = np.zeros((len(obj.data.vertices), len(obj.vertex_groups)))
@@ -105,6 +111,18 @@ def sphere_handles(obj):
     rig = obj.sphere_meshes.rig
     handles = [child for child in rig.children if "sphere_meshes_sphere" in child]
     return sorted(handles, key=lambda handle: handle["sphere_meshes_sphere"])
+
+
+def handle_spheres(obj):
+    """(k, 4) world-space centres and radii of the rig's sphere handles of `obj`, in sphere
+    order: what the artist sees of the rig (an Empty drawn as a sphere, scaled by its world
+    matrix)."""
+    spheres = []
+    for handle in sphere_handles(obj):
+        matrix = handle.matrix_world
+        scale = np.abs(np.linalg.det(np.array(matrix)[:3, :3])) ** (1.0 / 3.0)
+        spheres.append((*matrix.translation, handle.empty_display_size * scale))
+    return np.array(spheres)
 
 
 def bounding_box_diagonal(positions):

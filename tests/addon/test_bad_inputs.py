@@ -55,6 +55,12 @@ blender_scene.add_mesh_object("NotANumber", [(0, 0, 0), (1, 0, 0), (float("nan")
 fails(ops.approximate, ["nan"], spheres=1)
 blender_scene.add_mesh_object("Collapsed", [(0, 0, 0)] * 3, [(0, 1, 2)])
 fails(ops.approximate, ["degenerate"], spheres=1)
+# An object scaled to zero along an axis shows no volume: the world-space mesh is flat.
+flat = blender_scene.add_mesh_object("Flat", [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)],
+                                     [(0, 1, 2), (0, 3, 1), (0, 2, 3), (1, 3, 2)])
+flat.scale = (1.0, 0.0, 1.0)
+bpy.context.view_layer.update()
+fails(ops.approximate, ["'flat' is scaled to zero along an axis"], spheres=2)
 
 # More spheres than vertices; then levels outside the hierarchy, and no session yet.
 bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=2)
@@ -76,6 +82,32 @@ with tempfile.TemporaryDirectory() as folder:
     fails(ops.export, ["is a folder"], filepath=folder, file_format="GLTF")
     fails(ops.export, ["is a folder"], filepath=folder + "/", file_format="FBX")
     assert not os.listdir(folder), os.listdir(folder)
+    # The file cannot be put in place (a folder holds its name): the exporter's output is removed.
+    os.mkdir(os.path.join(folder, "rig.glb"))
+    fails(ops.export, [f"could not export 'icosphere' to {folder}/rig.glb: is a directory".lower()],
+          filepath=os.path.join(folder, "rig"), file_format="GLTF")
+    assert os.listdir(folder) == ["rig.glb"] and not os.listdir(os.path.join(folder, "rig.glb"))
+# A folder nobody may write in (procfs refuses even root, here and in the Debian 13 root): an
+# error, and nothing written.
+fails(ops.export, ["could not export 'icosphere' to /proc/rig.fbx: no such file or directory"],
+      filepath="/proc/rig.fbx", file_format="FBX")
+assert not os.path.exists("/proc/rig.fbx")
+
+# Out-of-range values are refused with their range, never clamped: scripts assign them as they are.
+fails(ops.approximate, ["spheres = 0 is out of range: it must be 1 or more"], spheres=0)
+fails(ops.approximate, ["sigma = -1 is out of range: it must be 0 or more"], spheres=10, sigma=-1.0)
+fails(ops.approximate, ["enrichment = 1.5 is out of range: it must be from 0 to 1"], spheres=10, enrichment=1.5)
+for name, value, message in (("max_influences", 0, "max_influences = 0 is out of range: it must be from 1 to 16"),
+                             ("boundary_resolution", 4, "boundary_resolution = 4 is out of range: it must be from 8 to 256")):
+    setattr(settings, name, value)
+    assert getattr(settings, name) == value, f"{name} was clamped"
+    fails(ops.build_rig, [message])
+    fails(ops.set_level, [message], spheres=10)
+    settings.property_unset(name)
+settings.spheres, settings.sigma = 0, -1.0
+assert (settings.spheres, settings.sigma) == (0, -1.0), "the settings were clamped"
+settings.property_unset("spheres")
+settings.property_unset("sigma")
 
 # Edit mode is not a state to build objects in.
 bpy.ops.object.mode_set(mode="EDIT")

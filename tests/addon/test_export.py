@@ -1,5 +1,6 @@
 """Export the rig to glTF and FBX, re-import each, and find the skin intact: one root, the
 deform bones as joints, their vertex groups, at most 4 normalised influences per vertex."""
+import os
 import pathlib
 import re
 import sys
@@ -68,6 +69,7 @@ with tempfile.TemporaryDirectory() as folder:
         path = str(pathlib.Path(folder) / name)
         assert bpy.ops.sphere_meshes.export(filepath=path, file_format=file_format) == {"FINISHED"}
         assert pathlib.Path(path).stat().st_size > 0
+        assert not [name for name in os.listdir(folder) if name.startswith(".")], "a staging folder was left"
         # Limiting happened on a stand-in: the scene's mesh keeps its 6 influences and its name.
         assert bpy.data.objects["elephant"] == elephant and "elephant.exporting" not in bpy.data.objects
         assert (blender_scene.vertex_group_weights(elephant) > 0).sum(axis=1).max() > 4
