@@ -88,7 +88,8 @@ def world_mesh_at_rest(context, source):
 
 def topology_problem(source, session, world_mesh):
     """Why the session's per-vertex maps do not fit the mesh any more (vertices or faces added,
-    deleted or reconnected since Compute), or None."""
+    deleted or reconnected since Compute), or None. `world_mesh` may be posed: the rig's
+    Armature modifier keeps the topology."""
     if session_state.topology_at_compute(source) == world_mesh.topology:
         return None
     then, now = len(session.hierarchy.prepared_vertex), len(world_mesh.vertices)
@@ -278,7 +279,7 @@ class SPHERE_MESHES_OT_build_rig(_SessionOperator, bpy.types.Operator):
         to_apply = modifiers_to_apply(source)
         names = ", ".join(m.name for m in to_apply)
         problem = (levels.settings_problem(source.sphere_meshes) or shared_mesh_problem(source)
-                   or topology_problem(source, session, world_mesh_at_rest(context, source)))
+                   or topology_problem(source, session, mesh_arrays.WorldMesh(source, context.evaluated_depsgraph_get())))
         if problem is None and to_apply and source.data.shape_keys is not None:
             problem = (f"'{source.name}' has shape keys, so Blender cannot apply its modifiers {names}, "
                        f"which the rig needs applied: apply or remove the shape keys first")
@@ -312,8 +313,9 @@ class SPHERE_MESHES_OT_set_level(_SessionOperator, bpy.types.Operator):
         if session is None:
             return {"CANCELLED"}
         hierarchy = session.hierarchy
-        problem = (levels.settings_problem(source.sphere_meshes) or shared_mesh_problem(source)
-                   or topology_problem(source, session, world_mesh_at_rest(context, source)))
+        problem = levels.settings_problem(source.sphere_meshes) or shared_mesh_problem(source)
+        shown = None if problem else mesh_arrays.WorldMesh(source, context.evaluated_depsgraph_get())  # posed, if rigged
+        problem = problem or topology_problem(source, session, shown)
         if problem is None and not hierarchy.min_spheres <= self.spheres <= hierarchy.max_spheres:
             problem = (f"Levels of '{source.name}' have {hierarchy.min_spheres} to "
                        f"{hierarchy.max_spheres} spheres, not {self.spheres}")
@@ -321,7 +323,6 @@ class SPHERE_MESHES_OT_set_level(_SessionOperator, bpy.types.Operator):
             self.report({"ERROR"}, problem)
             return {"CANCELLED"}
         rigged = source.sphere_meshes.rig is not None
-        shown = mesh_arrays.WorldMesh(source, context.evaluated_depsgraph_get())  # posed, if rigged
         try:
             _spheremesh.refit(hierarchy, shown.vertices)
         except ValueError as error:
