@@ -10,6 +10,7 @@ PACKAGES=(
   cmake g++ make ccache
   libeigen3-dev libopenmesh-dev nlohmann-json3-dev libsuitesparse-dev
   python3-dev python3-numpy python3.11-venv
+  python3-pytest                  # the add-on's Blender-free tests (tests/addon_core/)
   libgtest-dev googletest
   libmeshoptimizer-dev            # benchmarks only: the meshoptimizer baseline
   clang libclang-rt-14-dev libomp-14-dev  # the sanitizer build and libFuzzer targets (tools/run_fuzzers.sh)
