@@ -13,6 +13,7 @@
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_mesh_distance.h"
+#include "spheremesh/surface_sampling.h"
 #include "spheremesh/triangle_mesh_distance.h"
 #include "spheremesh/vertex_quadrics.h"
 
@@ -31,6 +32,8 @@ constexpr int kPeakBoundaryResolution = 64;
 // Phases on the peak term, each on the boundary sampled anew (docs/algorithm.md, "The peak
 // phase": with one, elephant and bunny00 ended above their first phase's maximum).
 constexpr int kPeakRounds = 2;
+// Input points of the fit (InputPoints): past this many vertices, this many samples instead.
+constexpr int kFitPointBudget = 8192;
 
 // One residual ρ of the objective Σ weight · ρ², linearised: it depends on `count` spheres (0:
 // on none, e.g. a vertex at a core point) through their interpolation weights λ_k, with
@@ -599,15 +602,172 @@ SurfaceTerm surface_term(const LevelRefinementOptions& options, const TriangleMe
   return term;
 }
 
-}  // namespace
+// The input points the fit's objective sums over: the vertices, each standing for its
+// barycentric area, or, past kFitPointBudget vertices, that many area-uniform samples, each
+// standing for an equal share of the area. A level has a few hundred unknowns, which a fixed
+// number of points determines as well as a million: the fit's cost then stops growing with the
+// input, and LastFit::judge still checks every vertex once.
+struct InputPoints {
+  Vertices points;
+  Eigen::VectorXd area;
+  bool are_vertices = true;  // point i is vertex i (the peak term's triangle points need it)
+};
 
-double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
-                            SphereMesh& sphere_mesh, const LevelRefinementOptions& options) {
+InputPoints fit_points(const TriangleMesh& mesh, const Eigen::VectorXd& vertex_area) {
+  InputPoints fit;
+  if (mesh.vertices.rows() <= kFitPointBudget) {
+    fit.points = mesh.vertices;
+    fit.area = vertex_area;
+    return fit;
+  }
+  fit.are_vertices = false;
+  fit.points = sample_surface(mesh, kFitPointBudget);
+  fit.area = Eigen::VectorXd::Constant(fit.points.rows(), vertex_area.sum() / std::max<Eigen::Index>(1, fit.points.rows()));
+  return fit;
+}
+
+// The measure's three figures (spheremesh evaluate), as the fit judges a result: in the input's
+// units, the Hausdorff distance (the larger one-sided maximum) and the two area-weighted means.
+// The union's side is measured on samples of its boundary seen from outside (enclosed voids
+// filled, as the measure fills them).
+struct Judgement {
+  double hausdorff = 0.0, mean_input_to_union = 0.0, mean_union_to_input = 0.0;
+
+  bool no_worse_than(const Judgement& other) const {
+    return hausdorff <= other.hausdorff && mean_input_to_union <= other.mean_input_to_union &&
+           mean_union_to_input <= other.mean_union_to_input;
+  }
+};
+
+// The largest distance and the area-weighted mean of the distances over a set of points, summed
+// in fixed chunks (kChunkSize) so that the figures do not depend on the number of threads.
+struct DistanceSummary {
+  double largest = 0.0, mean = 0.0;
+};
+
+template <class Distance>
+DistanceSummary summarise_distances(int count, const Distance& distance_and_area) {
+  const int chunks = (count + kChunkSize - 1) / kChunkSize;
+  std::vector<double> weighted(chunks, 0.0), weight(chunks, 0.0), largest(chunks, 0.0);
+#pragma omp parallel for schedule(dynamic)
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    for (int i = chunk * kChunkSize; i < std::min(count, (chunk + 1) * kChunkSize); ++i) {
+      const auto [distance, area] = distance_and_area(i);
+      if (!(area > 0.0)) continue;
+      weighted[chunk] += area * distance;
+      weight[chunk] += area;
+      largest[chunk] = std::max(largest[chunk], distance);
+    }
+  }
+  DistanceSummary summary;
+  double total_weight = 0.0;
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    summary.mean += weighted[chunk];
+    total_weight += weight[chunk];
+    summary.largest = std::max(summary.largest, largest[chunk]);
+  }
+  summary.mean = total_weight > 0.0 ? summary.mean / total_weight : 0.0;
+  return summary;
+}
+
+// The last fit of one level, as a sequence of phases over shared state: the first phase on the
+// squared and robust terms, the peak rounds, and the judgement that keeps a result no worse
+// than the decimation's spheres. See refine_level_spheres for the objective.
+class LastFit {
+ public:
+  LastFit(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere, SphereMesh& sphere_mesh,
+          const LevelRefinementOptions& options);
+
+  // Runs every phase; returns the kept spheres' objective (with their round's peak term).
+  double run();
+
+ private:
+  // What the objective is at one configuration of the spheres, with what the next evaluation
+  // starts its searches from.
+  struct Evaluation {
+    std::vector<Residual> points, surface, peaks;
+    std::vector<PeakSample> boundary;       // per sample of peak_.boundary
+    std::vector<Residual> triangle_points;  // of the points `triangle_point`, in that order
+    std::vector<int> triangle_point;
+    double value = 0.0;
+  };
+  // The peak term (the rounds after the first phase): distances beyond a threshold (a fraction
+  // of the largest) pay peak_weight times more, which lowers the maximum (the Hausdorff
+  // distance), which the squared and robust terms only trade against the means.
+  struct PeakTerm {
+    bool on = false;
+    double threshold = 0.0;
+    std::vector<SurfaceSample> boundary;  // the union's boundary seen from outside (seen_boundary_samples)
+  };
+
+  static void validate(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere, const SphereMesh& sphere_mesh,
+                       const LevelRefinementOptions& options);
+  void evaluate(const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) const;
+  void evaluate_peak_terms(const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) const;
+  double pull_value(const Spheres& spheres) const;
+  bool gauss_newton_step();
+  bool clamped_trial(const Eigen::VectorXd& step, SphereMesh& trial) const;
+  void run_phase();
+  void run_peak_rounds();
+  double round_start_largest();
+  std::vector<SurfaceSample> seen_samples(const SphereMesh& spheres) const;
+  Judgement judge(const SphereMesh& spheres, const std::vector<SurfaceSample>& seen) const;
+  void keep_no_worse_than_decimation(const SphereMesh& after_first_phase);
+
+  const TriangleMesh& mesh_;
+  SphereMesh& sphere_mesh_;  // the level's spheres, moved in place
+  const LevelRefinementOptions& options_;
+  const int sphere_count_;
+  const double diagonal_;
+  const Spheres original_;  // the decimation's spheres
+  const RegionMeasures regions_;
+  const InputPoints fit_;
+  const TrianglePoints inside_;  // between the vertices, when the fit's points are the vertices
+  const BlockPattern pattern_;
+  std::vector<std::pair<int, int>> complex_edges_;  // the complex's edges (the pattern's off-diagonal blocks)
+  SurfaceTerm term_;
+  const TriangleMeshDistance to_input_;
+  const std::vector<Eigen::Vector3d> input_normals_;
+  std::vector<SurfaceSample> decimation_seen_;  // seen_samples of the decimation's spheres
+
+  // The normal equations: the complex never changes, so neither does their pattern, and one
+  // symbolic analysis (fill-reducing ordering) serves every factorisation.
+  std::vector<Eigen::Matrix4d> blocks_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+  bool analysed_ = false;
+  double damping_ = 1e-3;
+
+  PeakTerm peak_;
+  Evaluation current_, trial_;
+};
+
+LastFit::LastFit(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere, SphereMesh& sphere_mesh,
+                 const LevelRefinementOptions& options)
+    : mesh_((validate(mesh, vertex_sphere, sphere_mesh, options), mesh)),
+      sphere_mesh_(sphere_mesh),
+      options_(options),
+      sphere_count_(static_cast<int>(sphere_mesh.spheres.rows())),
+      diagonal_(bounding_box_diagonal(mesh.vertices)),
+      original_(sphere_mesh.spheres),
+      regions_(region_measures(mesh, vertex_sphere, sphere_mesh, options)),
+      fit_(fit_points(mesh, regions_.vertex_area)),
+      inside_(fit_.are_vertices && options.iterations > 0 ? triangle_points(mesh) : TrianglePoints{}),
+      pattern_(block_pattern(sphere_mesh)),
+      to_input_(mesh),
+      input_normals_(triangle_normals(mesh)),
+      blocks_(pattern_.column.size()) {
+  for (int s = 0; s < sphere_count_; ++s)
+    for (int b = pattern_.row_start[s] + 1; b < pattern_.row_start[s + 1]; ++b)
+      complex_edges_.emplace_back(s, pattern_.column[b]);
+  term_ = surface_term(options, mesh, sphere_mesh, complex_edges_.size());
+}
+
+void LastFit::validate(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere, const SphereMesh& sphere_mesh,
+                       const LevelRefinementOptions& options) {
   validate_mesh(mesh);
   validate_sphere_mesh(sphere_mesh);
-  const Eigen::Index n = mesh.vertices.rows();
   const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
-  if (static_cast<Eigen::Index>(vertex_sphere.size()) != n)
+  if (static_cast<Eigen::Index>(vertex_sphere.size()) != mesh.vertices.rows())
     throw InputError("refine_level_spheres: vertex_sphere must have one entry per mesh vertex");
   for (int s : vertex_sphere)
     if (s < 0 || s >= sphere_count) throw InputError("refine_level_spheres: vertex_sphere out of range");
@@ -620,205 +780,249 @@ double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& ve
         "refine_level_spheres: iterations, proximity, surface_weight, radius_bound_factor, "
         "move_bound_factor and peak_weight must be finite and >= 0, surface_scale finite and > 0, "
         "peak_threshold in (0, 1]");
-  const double diagonal = bounding_box_diagonal(mesh.vertices);
+}
 
-  // Areas and radius bounds of the regions; the complex's edges (the pattern's off-diagonal
-  // blocks); the input's distance tree and normals for the union → input term.
-  const RegionMeasures regions =
-      region_measures(mesh, vertex_sphere, sphere_mesh, options);
-  const Eigen::VectorXd& area = regions.vertex_area;
-  const Eigen::VectorXd& region_area = regions.region_area;
-  const Eigen::VectorXd& radius_bound = regions.radius_bound;
-  const Eigen::VectorXd& move_bound = regions.move_bound;
-
-  // The complex never changes, so neither does the normal matrix's pattern: one symbolic
-  // analysis (fill-reducing ordering) for every factorisation.
-  const int unknowns = 4 * sphere_count;
-  const BlockPattern pattern = block_pattern(sphere_mesh);
-  std::vector<Eigen::Matrix4d> blocks(pattern.column.size());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
-  bool analysed = false;
-
-  // The pull toward the decimation's spheres: Σ_s proximity · area_s · |s − s_original|².
-  const Spheres original = sphere_mesh.spheres;
-  const auto pull_value = [&](const Spheres& spheres) {
-    double sum = 0.0;
-    for (int s = 0; s < sphere_count; ++s)
-      sum += options.proximity * region_area[s] * (spheres.row(s) - original.row(s)).squaredNorm();
-    return sum;
-  };
-
-  std::vector<std::pair<int, int>> complex_edges;
-  for (int s = 0; s < sphere_count; ++s)
-    for (int b = pattern.row_start[s] + 1; b < pattern.row_start[s + 1]; ++b) complex_edges.emplace_back(s, pattern.column[b]);
-  const SurfaceTerm term = surface_term(options, mesh, sphere_mesh, complex_edges.size());
-  const TriangleMeshDistance to_input(mesh);
-  const std::vector<Eigen::Vector3d> input_normals = triangle_normals(mesh);
-
-  // The peak term (the rounds after the first phase): distances beyond a threshold (a fraction
-  // of the largest) pay `peak_weight` times more, which lowers the maximum (the Hausdorff
-  // distance), which the squared and robust terms only trade against the means.
-  struct PeakTerm {
-    bool on = false;
-    double threshold = 0.0;
-    TrianglePoints inside;                // the input's points between its vertices
-    std::vector<SurfaceSample> boundary;  // seen_boundary_samples at the round's start
-  } peak;
-
-  struct Evaluation {
-    std::vector<Residual> vertices, surface, peaks;
-    std::vector<PeakSample> boundary;  // per sample of peak.boundary
-    std::vector<Residual> triangle_points;  // of the points `triangle_point`, in that order
-    std::vector<int> triangle_point;
-    double value = 0.0;
-  };
-  const std::vector<Residual> no_residuals;
-  const std::vector<PeakSample> no_samples;
-  const auto evaluate = [&](const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) {
-    std::vector<int> hint;
-    if (previous) {
-      hint.resize(previous->vertices.size());
-      for (std::size_t i = 0; i < hint.size(); ++i) hint[i] = previous->vertices[i].primitive;
-    }
-    input_residuals(spheres, mesh.vertices, area, hint, out.vertices);
-    if (term.weight > 0.0)
-      surface_residuals(spheres, to_input, input_normals, complex_edges, term,
-                        previous ? previous->surface : no_residuals, out.surface);
-    out.value = cost_sum(out.vertices) + cost_sum(out.surface) + pull_value(spheres.spheres);
-    out.triangle_points.clear();
-    out.peaks.clear();
-    if (!peak.on) return;
-    // The distance is 1-Lipschitz: no point is farther from the union than a corner of its
-    // triangle plus the way to that corner, so only points that could pass the threshold are
-    // searched.
-    out.triangle_point.clear();
-    for (Eigen::Index i = 0; i < peak.inside.points.rows(); ++i) {
-      const Eigen::Index t = i / TrianglePoints::per_triangle;
-      double bound = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 3; ++k) {
-        const Residual& corner = out.vertices[mesh.triangles(t, k)];
-        if (corner.area > 0.0) bound = std::min(bound, std::abs(corner.value) + peak.inside.corner_distance(i, k));
-      }
-      if (bound > peak.threshold) out.triangle_point.push_back(static_cast<int>(i));
-    }
-    hint.assign(peak.inside.points.rows(), -1);
-    if (previous)
-      for (std::size_t j = 0; j < previous->triangle_point.size(); ++j)
-        hint[previous->triangle_point[j]] = previous->triangle_points[j].primitive;
-    input_residuals(spheres, peak.inside.points, peak.inside.area, hint, out.triangle_points, &out.triangle_point);
-    for (const std::vector<Residual>* part : {&out.vertices, &out.triangle_points})
-      peak_residuals(*part, peak.threshold, options.peak_weight, out.peaks);
-    if (term.weight > 0.0)
-      peak_surface_residuals(spheres, to_input, peak.boundary, term.tolerance, peak.threshold,
-                             options.peak_weight * term.weight, previous ? previous->boundary : no_samples,
-                             out.boundary, out.peaks);
-    out.value += cost_sum(out.peaks);
-  };
-
-  Evaluation current, trial_evaluation;
-  evaluate(sphere_mesh, nullptr, current);
-  // One damped Gauss-Newton step on the current objective; false if no try lowered it.
-  double damping = 1e-3;
-  const auto gauss_newton_step = [&]() {
-    std::fill(blocks.begin(), blocks.end(), Eigen::Matrix4d::Zero());
-    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unknowns);
-    for (const std::vector<Residual>* part : {&current.vertices, &current.surface, &current.peaks})
-      accumulate_normal_equations(pattern, *part, blocks, gradient);
-    for (int s = 0; s < sphere_count; ++s)
-      gradient.segment<4>(4 * s) +=
-          options.proximity * region_area[s] * (sphere_mesh.spheres.row(s) - original.row(s)).transpose();
-    Eigen::VectorXd normal_diagonal(unknowns);
-    for (int s = 0; s < sphere_count; ++s) normal_diagonal.segment<4>(4 * s) = blocks[pattern.row_start[s]].diagonal();
-    const double mean_diagonal = normal_diagonal.sum() / unknowns;
-
-    for (int attempt = 0; attempt < 8; ++attempt) {
-      Eigen::VectorXd diagonal_extra(unknowns);
-      for (int k = 0; k < unknowns; ++k)
-        diagonal_extra[k] =
-            damping * (normal_diagonal[k] + 1e-6 * mean_diagonal) + options.proximity * region_area[k / 4];
-      const Eigen::SparseMatrix<double> system = lower_normal_matrix(pattern, blocks, diagonal_extra);
-      if (!analysed) {
-        solver.analyzePattern(system);
-        analysed = true;
-      }
-      solver.factorize(system);
-      Eigen::VectorXd step;
-      if (solver.info() == Eigen::Success) step = solver.solve(-gradient);
-      SphereMesh trial = sphere_mesh;
-      if (step.size() == unknowns) {
-        for (int s = 0; s < sphere_count; ++s) {
-          for (int c = 0; c < 4; ++c) trial.spheres(s, c) += step[4 * s + c];
-          trial.spheres(s, 3) = std::clamp(trial.spheres(s, 3), 0.0, radius_bound[s]);
-          // A step past the move bound ends on it, in the step's direction from the start. The
-          // bound grows with the radius: a sphere growing into a thick part may follow its skin.
-          const Eigen::RowVector3d move = trial.spheres.row(s).head<3>() - original.row(s).head<3>();
-          const double distance = move.norm();
-          const double bound = move_bound[s] + std::max(0.0, trial.spheres(s, 3) - original(s, 3));
-          if (distance > bound) trial.spheres.row(s).head<3>() = original.row(s).head<3>() + move * (bound / distance);
-        }
-      }
-      if (step.size() != unknowns || !trial.spheres.allFinite()) {
-        damping *= 10.0;
-        continue;
-      }
-      evaluate(trial, &current, trial_evaluation);
-      if (trial_evaluation.value < current.value) {
-        sphere_mesh = std::move(trial);
-        std::swap(current, trial_evaluation);
-        damping = std::max(1e-6, damping * 0.3);
-        return true;
-      }
-      damping *= 10.0;
-    }
-    return false;
-  };
-  const auto run_phase = [&]() {
-    damping = 1e-3;
-    for (int iteration = 0; iteration < options.iterations; ++iteration)
-      if (!gauss_newton_step()) break;
-  };
-
+double LastFit::run() {
+  evaluate(sphere_mesh_, nullptr, current_);
+  if (options_.iterations == 0) return current_.value;
+  // The boundary seen around the decimation's spheres: where the peak rounds and the judgement
+  // sample the union (the samples move with the spheres).
+  if (options_.peak_weight > 0.0 || options_.no_worse_than_decimation) decimation_seen_ = seen_samples(sphere_mesh_);
   run_phase();
-  if (options.peak_weight > 0.0 && options.iterations > 0) {
-    peak.inside = triangle_points(mesh);
-    peak.on = true;
-    // Rounds: sample the boundary where it now is, measure the largest distance, run a phase
-    // on the peak term beyond a fraction of it. The phase can expose boundary its samples do
-    // not hold, so the result is the round whose spheres measured the smallest maximum.
-    SphereMesh best = sphere_mesh;
-    Evaluation best_evaluation;
-    double best_largest = std::numeric_limits<double>::infinity();
-    for (int round = 0;; ++round) {
-      if (term.weight > 0.0)
-        peak.boundary = seen_boundary_samples(sphere_mesh, kPeakBoundaryResolution,
-                                              surface_samples(sphere_mesh, complex_edges, term.resolution),
-                                              1e-3 * diagonal);
-      current.boundary.clear();  // a new layout: every sample is searched
-      // The largest distance: over the vertices and the boundary's samples, then over the
-      // triangles' points that could exceed it (the Lipschitz bound of `evaluate`).
-      peak.threshold = std::numeric_limits<double>::infinity();
-      evaluate(sphere_mesh, &current, trial_evaluation);
-      double largest = largest_distance(trial_evaluation.vertices);
-      for (const PeakSample& sample : trial_evaluation.boundary) largest = std::max(largest, sample.distance);
-      peak.threshold = largest;
-      evaluate(sphere_mesh, &trial_evaluation, current);
-      largest = std::max(largest, largest_distance(current.triangle_points));
-      if (!(largest < best_largest)) {
-        sphere_mesh = std::move(best);
-        current = std::move(best_evaluation);
-        break;
-      }
-      best = sphere_mesh;
-      best_largest = largest;
-      peak.threshold = options.peak_threshold * largest;
-      evaluate(sphere_mesh, &current, trial_evaluation);  // the objective with the peak term
-      std::swap(current, trial_evaluation);
-      best_evaluation = current;
-      if (round == kPeakRounds) break;
-      run_phase();
-    }
+  const SphereMesh after_first_phase = sphere_mesh_;
+  if (options_.peak_weight > 0.0) run_peak_rounds();
+  if (options_.no_worse_than_decimation) keep_no_worse_than_decimation(after_first_phase);
+  return current_.value;
+}
+
+// The pull toward the decimation's spheres: Σ_s proximity · area_s · |s − s_original|².
+double LastFit::pull_value(const Spheres& spheres) const {
+  double sum = 0.0;
+  for (int s = 0; s < sphere_count_; ++s)
+    sum += options_.proximity * regions_.region_area[s] * (spheres.row(s) - original_.row(s)).squaredNorm();
+  return sum;
+}
+
+void LastFit::evaluate(const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) const {
+  static const std::vector<Residual> no_residuals;
+  std::vector<int> hint;
+  if (previous) {
+    hint.resize(previous->points.size());
+    for (std::size_t i = 0; i < hint.size(); ++i) hint[i] = previous->points[i].primitive;
   }
-  return current.value;
+  input_residuals(spheres, fit_.points, fit_.area, hint, out.points);
+  if (term_.weight > 0.0)
+    surface_residuals(spheres, to_input_, input_normals_, complex_edges_, term_,
+                      previous ? previous->surface : no_residuals, out.surface);
+  out.value = cost_sum(out.points) + cost_sum(out.surface) + pull_value(spheres.spheres);
+  out.triangle_points.clear();
+  out.triangle_point.clear();
+  out.peaks.clear();
+  if (peak_.on) evaluate_peak_terms(spheres, previous, out);
+}
+
+// The peak term over the fit's points, the triangle points that could pass the threshold and
+// the seen boundary's samples; added to out.value.
+void LastFit::evaluate_peak_terms(const SphereMesh& spheres, const Evaluation* previous, Evaluation& out) const {
+  static const std::vector<PeakSample> no_samples;
+  // The distance is 1-Lipschitz: no point is farther from the union than a corner of its
+  // triangle plus the way to that corner, so only points that could pass the threshold are
+  // searched.
+  for (Eigen::Index i = 0; i < inside_.points.rows(); ++i) {
+    const Eigen::Index t = i / TrianglePoints::per_triangle;
+    double bound = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const Residual& corner = out.points[mesh_.triangles(t, k)];
+      if (corner.area > 0.0) bound = std::min(bound, std::abs(corner.value) + inside_.corner_distance(i, k));
+    }
+    if (bound > peak_.threshold) out.triangle_point.push_back(static_cast<int>(i));
+  }
+  std::vector<int> hint(inside_.points.rows(), -1);
+  if (previous)
+    for (std::size_t j = 0; j < previous->triangle_point.size(); ++j)
+      hint[previous->triangle_point[j]] = previous->triangle_points[j].primitive;
+  input_residuals(spheres, inside_.points, inside_.area, hint, out.triangle_points, &out.triangle_point);
+  for (const std::vector<Residual>* part : {&out.points, &out.triangle_points})
+    peak_residuals(*part, peak_.threshold, options_.peak_weight, out.peaks);
+  if (term_.weight > 0.0)
+    peak_surface_residuals(spheres, to_input_, peak_.boundary, term_.tolerance, peak_.threshold,
+                           options_.peak_weight * term_.weight, previous ? previous->boundary : no_samples,
+                           out.boundary, out.peaks);
+  out.value += cost_sum(out.peaks);
+}
+
+// The trial spheres after `step`: every radius clamped to [0, its bound], every centre's move
+// from the decimation's to its move bound. False if the step is not finite.
+bool LastFit::clamped_trial(const Eigen::VectorXd& step, SphereMesh& trial) const {
+  trial = sphere_mesh_;
+  for (int s = 0; s < sphere_count_; ++s) {
+    for (int c = 0; c < 4; ++c) trial.spheres(s, c) += step[4 * s + c];
+    trial.spheres(s, 3) = std::clamp(trial.spheres(s, 3), 0.0, regions_.radius_bound[s]);
+    // A step past the move bound ends on it, in the step's direction from the start. The bound
+    // grows with the radius: a sphere growing into a thick part may follow its skin.
+    const Eigen::RowVector3d move = trial.spheres.row(s).head<3>() - original_.row(s).head<3>();
+    const double distance = move.norm();
+    const double bound = regions_.move_bound[s] + std::max(0.0, trial.spheres(s, 3) - original_(s, 3));
+    if (distance > bound) trial.spheres.row(s).head<3>() = original_.row(s).head<3>() + move * (bound / distance);
+  }
+  return trial.spheres.allFinite();
+}
+
+// One damped Gauss-Newton step on the current objective; false if no try lowered it.
+bool LastFit::gauss_newton_step() {
+  const int unknowns = 4 * sphere_count_;
+  std::fill(blocks_.begin(), blocks_.end(), Eigen::Matrix4d::Zero());
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unknowns);
+  for (const std::vector<Residual>* part : {&current_.points, &current_.surface, &current_.peaks})
+    accumulate_normal_equations(pattern_, *part, blocks_, gradient);
+  for (int s = 0; s < sphere_count_; ++s)
+    gradient.segment<4>(4 * s) += options_.proximity * regions_.region_area[s] *
+                                  (sphere_mesh_.spheres.row(s) - original_.row(s)).transpose();
+  Eigen::VectorXd normal_diagonal(unknowns);
+  for (int s = 0; s < sphere_count_; ++s) normal_diagonal.segment<4>(4 * s) = blocks_[pattern_.row_start[s]].diagonal();
+  const double mean_diagonal = normal_diagonal.sum() / unknowns;
+
+  SphereMesh trial;
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    Eigen::VectorXd diagonal_extra(unknowns);
+    for (int k = 0; k < unknowns; ++k)
+      diagonal_extra[k] =
+          damping_ * (normal_diagonal[k] + 1e-6 * mean_diagonal) + options_.proximity * regions_.region_area[k / 4];
+    const Eigen::SparseMatrix<double> system = lower_normal_matrix(pattern_, blocks_, diagonal_extra);
+    if (!analysed_) {
+      solver_.analyzePattern(system);
+      analysed_ = true;
+    }
+    solver_.factorize(system);
+    Eigen::VectorXd step;
+    if (solver_.info() == Eigen::Success) step = solver_.solve(-gradient);
+    if (step.size() != unknowns || !clamped_trial(step, trial)) {
+      damping_ *= 10.0;
+      continue;
+    }
+    evaluate(trial, &current_, trial_);
+    if (trial_.value < current_.value) {
+      sphere_mesh_ = std::move(trial);
+      std::swap(current_, trial_);
+      damping_ = std::max(1e-6, damping_ * 0.3);
+      return true;
+    }
+    damping_ *= 10.0;
+  }
+  return false;
+}
+
+void LastFit::run_phase() {
+  damping_ = 1e-3;
+  for (int iteration = 0; iteration < options_.iterations; ++iteration)
+    if (!gauss_newton_step()) break;
+}
+
+// The largest distance at the current spheres, over the fit's points and the seen boundary's
+// samples, then over the triangles' points that could exceed it (the Lipschitz bound of
+// evaluate_peak_terms). Leaves current_ evaluated with the threshold at that largest.
+double LastFit::round_start_largest() {
+  current_.boundary.clear();  // every sample is searched
+  peak_.threshold = std::numeric_limits<double>::infinity();
+  evaluate(sphere_mesh_, &current_, trial_);
+  double largest = largest_distance(trial_.points);
+  for (const PeakSample& sample : trial_.boundary) largest = std::max(largest, sample.distance);
+  peak_.threshold = largest;
+  evaluate(sphere_mesh_, &trial_, current_);
+  return std::max(largest, largest_distance(current_.triangle_points));
+}
+
+// Rounds: measure the largest distance, run a phase on the peak term beyond a fraction of it.
+// A phase can raise the largest distance elsewhere, so the result is the round whose spheres
+// measured the smallest maximum.
+void LastFit::run_peak_rounds() {
+  peak_.on = true;
+  peak_.boundary = decimation_seen_;
+  SphereMesh best = sphere_mesh_;
+  Evaluation best_evaluation;
+  double best_largest = std::numeric_limits<double>::infinity();
+  for (int round = 0;; ++round) {
+    const double largest = round_start_largest();
+    if (!(largest < best_largest)) {
+      sphere_mesh_ = std::move(best);
+      current_ = std::move(best_evaluation);
+      return;
+    }
+    best = sphere_mesh_;
+    best_largest = largest;
+    peak_.threshold = options_.peak_threshold * largest;
+    evaluate(sphere_mesh_, &current_, trial_);  // the objective with the peak term
+    std::swap(current_, trial_);
+    best_evaluation = current_;
+    if (round == kPeakRounds) return;
+    run_phase();
+  }
+}
+
+// Samples of the union's boundary seen from outside (seen_boundary_samples on the boundary mesh
+// of kPeakBoundaryResolution cells and the layout of the union → input term).
+std::vector<SurfaceSample> LastFit::seen_samples(const SphereMesh& spheres) const {
+  return seen_boundary_samples(spheres, kPeakBoundaryResolution,
+                               surface_samples(spheres, complex_edges_, term_.resolution), 1e-3 * diagonal_);
+}
+
+// The three figures at `spheres`: input → union at every vertex of the input (and, where the
+// fit's points are the vertices, the triangles' points that could exceed their maximum), union
+// → input at the seen samples not covered by another primitive.
+Judgement LastFit::judge(const SphereMesh& spheres, const std::vector<SurfaceSample>& seen) const {
+  const SphereMeshDistance to_union(spheres);
+  const auto distance_at = [&](const auto& point) {
+    return std::abs(to_union.signed_distance(Eigen::Vector3d(point.transpose())));
+  };
+  const int vertex_count = static_cast<int>(mesh_.vertices.rows());
+  Eigen::VectorXd vertex_distance(vertex_count);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < vertex_count; ++i) vertex_distance[i] = distance_at(mesh_.vertices.row(i));
+  const Eigen::VectorXd& vertex_area = regions_.vertex_area;
+  const DistanceSummary input =
+      summarise_distances(vertex_count, [&](int i) { return std::pair{vertex_distance[i], vertex_area[i]}; });
+  // Sampled fits: their points too (the vertices alone can miss a maximum inside a large
+  // triangle); else the triangles' points where the corners' distances plus the way to them
+  // allow more than the vertices' maximum.
+  const DistanceSummary fit = summarise_distances(fit_.are_vertices ? 0 : static_cast<int>(fit_.points.rows()),
+                                                  [&](int i) { return std::pair{distance_at(fit_.points.row(i)), 1.0}; });
+  const DistanceSummary inside = summarise_distances(static_cast<int>(inside_.points.rows()), [&](int i) {
+    const Eigen::Index t = i / TrianglePoints::per_triangle;
+    double bound = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) bound = std::min(bound, vertex_distance[mesh_.triangles(t, k)] + inside_.corner_distance(i, k));
+    return std::pair{bound > input.largest ? distance_at(inside_.points.row(i)) : 0.0, 1.0};
+  });
+  const DistanceSummary boundary = summarise_distances(static_cast<int>(seen.size()), [&](int i) {
+    const Eigen::Vector3d x = sample_point(spheres.spheres, seen[i]);
+    if (!(seen[i].area > 0.0) || to_union.signed_distance(x, -term_.tolerance) < -term_.tolerance)
+      return std::pair{0.0, 0.0};  // covered
+    return std::pair{to_input_.closest(x).distance, seen[i].area};
+  });
+  return Judgement{std::max({input.largest, fit.largest, inside.largest, boundary.largest}), input.mean, boundary.mean};
+}
+
+// Checks the fit's result once on everything, as the measure does, against the decimation's
+// spheres: kept if no worse on any of the three figures, else the first phase's result if that
+// is no worse, else the decimation's spheres. The union's side is judged on the boundary seen
+// around the decimation's spheres, its samples moved with the spheres.
+void LastFit::keep_no_worse_than_decimation(const SphereMesh& after_first_phase) {
+  SphereMesh decimation = sphere_mesh_;
+  decimation.spheres = original_;
+  const Judgement reference = judge(decimation, decimation_seen_);
+  if (judge(sphere_mesh_, decimation_seen_).no_worse_than(reference)) return;
+  peak_.on = false;
+  if (options_.peak_weight > 0.0 && judge(after_first_phase, decimation_seen_).no_worse_than(reference))
+    sphere_mesh_ = after_first_phase;
+  else
+    sphere_mesh_ = std::move(decimation);
+  evaluate(sphere_mesh_, nullptr, current_);
+}
+
+}  // namespace
+
+double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
+                            SphereMesh& sphere_mesh, const LevelRefinementOptions& options) {
+  return LastFit(mesh, vertex_sphere, sphere_mesh, options).run();
 }
 
 }  // namespace spheremesh

@@ -89,6 +89,7 @@ TEST(LevelRefinement, RadiusBoundFactorBoundsTheRadiusByTheRegionsWidth) {
   options.iterations = 30;
   options.proximity = 0.0;
   options.surface_weight = 0.0;
+  options.no_worse_than_decimation = false;  // a unit sphere over a cap: H21 rises, M12 falls
   for (const double factor : {0.75, 20.0}) {
     options.radius_bound_factor = factor;
     SphereMesh refined = small;
@@ -171,8 +172,10 @@ TEST(LevelRefinement, ABulgeNoVertexSeesIsPulledIn) {
   refine_level_spheres(input, vertex_sphere, unseen, blind);
   EXPECT_TRUE(unseen.spheres.row(1) == bulge.spheres.row(1)) << "no vertex term reaches the bulge";
 
+  LevelRefinementOptions objective_only;  // M12 may rise a little: the terms alone are tested
+  objective_only.no_worse_than_decimation = false;
   SphereMesh refined = bulge;
-  refine_level_spheres(input, vertex_sphere, refined);
+  refine_level_spheres(input, vertex_sphere, refined, objective_only);
   const ApproximationError after = measure_error(input, refined, kSampling);
   EXPECT_LT(after.max_approximation_to_input, 0.1 * before.max_approximation_to_input);
   EXPECT_LT(after.mean_approximation_to_input, 0.5 * before.mean_approximation_to_input);
@@ -231,11 +234,14 @@ TEST(LevelRefinement, PeakPhaseLowersTheLargestDistance) {
   input.vertices.row(0) *= 1.5;
   const SphereMesh one = lone_spheres({{0.0, 0.0, 0.0, 1.0}});
   const std::vector<int> vertex_sphere(input.vertices.rows(), 0);
-  LevelRefinementOptions squared_only;
+  LevelRefinementOptions squared_only, with_peak_term;
   squared_only.peak_weight = 0.0;
+  // The peak term trades M12 for H by design; the judgement against the decimation's spheres
+  // (which keep M12 lower) would undo it.
+  squared_only.no_worse_than_decimation = with_peak_term.no_worse_than_decimation = false;
   SphereMesh without_peak = one, with_peak = one;
   refine_level_spheres(input, vertex_sphere, without_peak, squared_only);
-  refine_level_spheres(input, vertex_sphere, with_peak);
+  refine_level_spheres(input, vertex_sphere, with_peak, with_peak_term);
   const ApproximationError before = measure_error(input, without_peak, kSampling);
   const ApproximationError after = measure_error(input, with_peak, kSampling);
   EXPECT_GT(before.hausdorff, 0.45);
@@ -244,6 +250,34 @@ TEST(LevelRefinement, PeakPhaseLowersTheLargestDistance) {
             0.5 * (before.hausdorff - after.hausdorff));
   const Eigen::Vector3d towards_spike = input.vertices.row(0).transpose().normalized();
   EXPECT_GT((with_peak.spheres.row(0).head<3>() - without_peak.spheres.row(0).head<3>()).dot(towards_spike), 0.0);
+}
+
+// The two cases above where the objective trades one figure for another (a unit sphere over a
+// cap: M12 falls, H21 rises; the peak term on a spike: H falls, M12 rises). With the default
+// judgement the result must be no worse than the start on any of H, M12 and M21, as the
+// measure judges them, and the cap's fit (which is better on M12) must not be thrown away
+// whole: the first phase's or the start's spheres are what may be kept.
+TEST(LevelRefinement, DefaultNeverEndsWorseThanTheDecimationsSpheres) {
+  TriangleMesh spike = test_shapes::icosphere(3, 1.0);
+  spike.vertices.row(0) *= 1.5;
+  const TriangleMesh cap = unit_sphere_cap();
+  LevelRefinementOptions cap_options;
+  cap_options.surface_weight = 0.0;
+  cap_options.radius_bound_factor = 20.0;
+  const struct {
+    const TriangleMesh& input;
+    SphereMesh start;
+    LevelRefinementOptions options;
+  } cases[] = {{spike, lone_spheres({{0.0, 0.0, 0.0, 1.0}}), {}},
+               {cap, lone_spheres({{0.0, 0.0, 0.8, 0.05}}), cap_options}};
+  for (const auto& c : cases) {
+    SphereMesh refined = c.start;
+    refine_level_spheres(c.input, std::vector<int>(c.input.vertices.rows(), 0), refined, c.options);
+    const ApproximationError before = measure_error(c.input, c.start), after = measure_error(c.input, refined);
+    EXPECT_LE(after.hausdorff, before.hausdorff);
+    EXPECT_LE(after.mean_input_to_approximation, before.mean_input_to_approximation);
+    EXPECT_LE(after.mean_approximation_to_input, before.mean_approximation_to_input);
+  }
 }
 
 // Levels of no volume (radius-0 spheres: a point, a sheet of no thickness) have no boundary

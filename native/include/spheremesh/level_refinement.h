@@ -44,11 +44,18 @@ struct LevelRefinementOptions {
   // rounds"). 0 = none.
   double peak_weight = 1000.0;
   double peak_threshold = 0.7;  // in (0, 1]
+  // Judge the result once on every input vertex and the union's seen boundary, as the measure
+  // judges it (H, M12, M21), against the decimation's spheres: it is kept only if no worse on
+  // any of the three, else the first phase's result if that is, else the decimation's spheres.
+  // false: the objective's result, whatever the measure says (for testing the terms alone).
+  bool no_worse_than_decimation = true;
 };
 
 /// Objective, in the input's units:
 ///   Σ_i a_i d_i²  +  β Σ_j b_j σ² log(1 + e_j²/σ²)  +  the proximity pull,
-/// a_i the barycentric area of vertex i of `mesh` and d_i its signed distance to the union of
+/// over the fit's input points i: the vertices of `mesh` (a_i the barycentric area), or, past
+/// 8192 vertices, 8192 area-uniform samples of it (a_i an equal share of the area), so that the
+/// fit's cost does not grow with the input; d_i the signed distance to the union of
 /// `sphere_mesh`; e_j the distance to `mesh` of sample j of the union's boundary and b_j the
 /// area it stands for. The samples are taken on every sphere's surface, every edge's lateral
 /// cone and every triangle's two tangent faces (about 20000 in all), kept where no other
@@ -64,19 +71,21 @@ struct LevelRefinementOptions {
 /// drops (else the damping rises; at most 8 tries). The objective therefore never increases.
 /// Then, unless peak_weight is 0, two rounds of `iterations` steps each add the peak term
 ///   peak_weight · Σ_k w_k max(0, |ρ_k| − τ)²,  τ = peak_threshold · max_k |ρ_k| at its start,
-/// over the vertices, 7 points inside every input triangle (w_k a seventh of its area; searched
-/// only where every corner's distance plus the way to it exceeds τ) and samples of the union's
-/// boundary seen from outside, taken anew at each round's start (the vertices of its boundary
-/// mesh on a 64-cell grid, and the fixed layout's samples that reach the exterior of that
-/// grid's flood fill: the walls of enclosed voids, which the measure fills, do not count), so
-/// that the largest distances, which the squared and robust terms trade against the means,
-/// fall. The result is the round whose spheres had the smallest max_k |ρ_k| (the first phase's
-/// if no round lowered it).
+/// over the fit's points (with the vertices, also 7 points inside every input triangle, w_k a
+/// seventh of its area, searched only where every corner's distance plus the way to it exceeds
+/// τ) and samples of the union's boundary seen from outside, taken once, around the
+/// decimation's spheres, and moved with the spheres (the vertices of its boundary mesh on a
+/// 64-cell grid, and the fixed layout's samples that reach the exterior of that grid's flood
+/// fill: the walls of enclosed voids, which the measure fills, do not count), so that the
+/// largest distances, which the squared and robust terms trade against the means, fall. The
+/// result is the round whose spheres had the smallest max_k |ρ_k| (the first phase's if no
+/// round lowered it). Last, unless no_worse_than_decimation is false, that result is judged
+/// against the decimation's spheres on every input vertex (see the option).
 /// `vertex_sphere`: per vertex of `mesh`, its region's sphere (SphereMeshLevel::vertex_sphere).
 /// The normal matrix is sparse (4×4 blocks for spheres sharing a primitive; one symbolic
 /// analysis, a sparse LDLᵀ per try); distances are computed on all cores, sums in a fixed order,
-/// so the result does not depend on the number of threads. Returns the final objective (with
-/// the kept round's peak term, if there were rounds). Throws InputError if the sizes disagree, an
+/// so the result does not depend on the number of threads. Returns the kept spheres' objective
+/// (with the kept round's peak term, if there were rounds and it was kept). Throws InputError if the sizes disagree, an
 /// option is out of range or the sphere-mesh is invalid.
 double refine_level_spheres(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere,
                             SphereMesh& sphere_mesh, const LevelRefinementOptions& options = {});
