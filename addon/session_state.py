@@ -84,10 +84,8 @@ def level(session, sphere_count, fitted):
     as much as a rig's weights)."""
     key = (sphere_count, fitted)
     if session.last_level is None or session.last_level[0] != key:
-        steps = _spheremesh.LAST_FIT_STEPS if fitted else 0  # as `spheremesh approximate`
-        # Without the peak rounds, which lower the Hausdorff distance for 3 s more per level on
-        # bunny00: too slow for a level switch (docs/addon.md).
-        session.last_level = (key, session.hierarchy.level(sphere_count, refine=steps, peak_weight=0.0))
+        steps = _spheremesh.LAST_FIT_STEPS if fitted else 0  # as `spheremesh approximate`, peak rounds included
+        session.last_level = (key, session.hierarchy.level(sphere_count, refine=steps))
     return session.last_level[1]
 
 

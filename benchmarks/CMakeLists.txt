@@ -12,3 +12,8 @@ add_executable(skinning_benchmark skinning_benchmark.cpp)
 # CHOLMOD directly too, for --compare-solvers (found by native/CMakeLists.txt).
 target_include_directories(skinning_benchmark PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(skinning_benchmark PRIVATE spheremesh_core ${CHOLMOD_LIBRARY} OpenMP::OpenMP_CXX)
+
+# Issue 19's figures: read, preparation, hierarchy and last fit beside meshoptimizer, per step.
+#   build/benchmarks/pipeline_benchmark ~/.cache/spheremesh/meshes [--busy-core]
+add_executable(pipeline_benchmark pipeline_benchmark.cpp)
+target_link_libraries(pipeline_benchmark PRIVATE spheremesh_core meshoptimizer::meshoptimizer)

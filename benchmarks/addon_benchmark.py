@@ -1,16 +1,20 @@
-"""Wall time of the add-on's main operations on a real mesh, in `blender -b` (figures, not a test).
+"""Wall time of the add-on's main operations on real meshes, in `blender -b` (figures, not a test).
 
     BLENDER_USER_SCRIPTS=$PWD/build/blender blender -b --factory-startup --addons sphere_meshes \
-        --python benchmarks/addon_benchmark.py -- [--mesh bunny00.off] [--spheres 50] [--level 80]
+        --python benchmarks/addon_benchmark.py -- [--mesh bunny00.off --spheres 50 --level 80]
 
-Goals (issue 5): approximate + build_rig under 5 s for bunny00.off (37,706 vertices) at 50
-spheres; a level switch (refit + display + rig at the new level) under 1 s. The mesh comes from
-the cache of tools/fetch_meshes.py.
+With the add-on's defaults (Fit to Mesh on, peak rounds included). Without --mesh, two cases:
+bunny00.off (37,706 vertices) at 50 spheres, goals approximate + build_rig under 2 s and a level
+switch (refit + display + rig at the new level) under 0.5 s; and a real scan, the Stanford dragon
+"res2" (Stanford 3D Scanning Repository; 100,250 vertices, holes and several parts) at 100
+spheres. The meshes come from the cache of tools/fetch_meshes.py (the dragon with --dragon).
 """
 import argparse
 import pathlib
 import sys
 import time
+
+import numpy as np
 
 REPOSITORY = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPOSITORY / "tests" / "addon"))
@@ -27,28 +31,64 @@ def timed(label, operator, **arguments):
     return elapsed
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--mesh", default="bunny00.off", help="file in the mesh cache, or a path")
-    parser.add_argument("--spheres", type=int, default=50)
-    parser.add_argument("--level", type=int, default=80, help="level to switch to")
-    arguments = parser.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
-    path = pathlib.Path(arguments.mesh)
-    path = path if path.exists() else blender_scene.MESH_CACHE / arguments.mesh
-    blender_scene.require_addon()
+def read_ascii_ply(path):
+    """(vertices, triangles) of an ASCII PLY of x y z vertices and triangle faces (the dragon's)."""
+    with open(path) as f:
+        counts = {}
+        for line in f:
+            words = line.split()
+            if words[:1] == ["element"]:
+                counts[words[1]] = int(words[2])
+            if words[:1] == ["end_header"]:
+                break
+        vertices = np.loadtxt(f, max_rows=counts["vertex"], usecols=(0, 1, 2))
+        faces = np.loadtxt(f, max_rows=counts["face"], dtype=np.int64)
+    if faces.ndim != 2 or not (faces[:, 0] == 3).all():
+        raise ValueError(f"{path}: faces other than triangles")
+    return vertices, faces[:, 1:].tolist()
+
+
+def load(path):
+    if path.suffix == ".ply":
+        vertices, faces = read_ascii_ply(path)
+        return blender_scene.add_mesh_object(path.stem, vertices, faces)
+    return blender_scene.load_mesh(path)
+
+
+def run_case(mesh_name, spheres, level, goals):
+    path = pathlib.Path(mesh_name)
+    path = path if path.exists() else blender_scene.MESH_CACHE / mesh_name
+    if not path.exists():
+        print(f"addon_benchmark: {path} missing (tools/fetch_meshes.py)")
+        return
     blender_scene.empty_scene()
-    mesh = blender_scene.load_mesh(path)
+    mesh = load(path)
     print(f"addon_benchmark: {path.name}, {len(mesh.data.vertices):,} vertices, "
-          f"{len(mesh.data.polygons):,} faces, {arguments.spheres} spheres")
+          f"{len(mesh.data.polygons):,} faces, {spheres} spheres")
     ops = bpy.ops.sphere_meshes
-    approximate = timed("approximate", ops.approximate, spheres=arguments.spheres)
+    approximate = timed("approximate", ops.approximate, spheres=spheres)
     rig = timed("build_rig (first: factors solver)", ops.build_rig)
     handle = blender_scene.sphere_handles(mesh)[0]
     handle.location.z += 0.05
-    switch = timed(f"set_level {arguments.spheres} -> {arguments.level}", ops.set_level, spheres=arguments.level)
-    back = timed(f"set_level {arguments.level} -> {arguments.spheres}", ops.set_level, spheres=arguments.spheres)
-    print(f"  approximate + build_rig            {approximate + rig:7.3f} s  (goal < 5 s)")
-    print(f"  level switch (worst of two)        {max(switch, back):7.3f} s  (goal < 1 s)")
+    switch = timed(f"set_level {spheres} -> {level}", ops.set_level, spheres=level)
+    back = timed(f"set_level {level} -> {spheres}", ops.set_level, spheres=spheres)
+    rig_goal, switch_goal = goals
+    print(f"  approximate + build_rig            {approximate + rig:7.3f} s" + (f"  (goal < {rig_goal} s)" if rig_goal else ""))
+    print(f"  level switch (worst of two)        {max(switch, back):7.3f} s" + (f"  (goal < {switch_goal} s)" if switch_goal else ""))
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--mesh", help="file in the mesh cache, or a path (.off, or an ASCII .ply)")
+    parser.add_argument("--spheres", type=int, default=50)
+    parser.add_argument("--level", type=int, default=80, help="level to switch to")
+    arguments = parser.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
+    blender_scene.require_addon()
+    if arguments.mesh:
+        run_case(arguments.mesh, arguments.spheres, arguments.level, (None, None))
+        return
+    run_case("bunny00.off", 50, 80, (2, 0.5))
+    run_case("dragon_vrip_res2.ply", 100, 150, (None, None))
 
 
 main()

@@ -28,6 +28,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 
+#include "midpoint_subdivision.h"
 #include "spheremesh/collapse_hierarchy.h"
 #include "spheremesh/decimation.h"
 #include "spheremesh/hierarchy_refit.h"
@@ -83,35 +84,6 @@ void print_figure(const char* what, const Timing& timing, double goal_ms) {
                 timing.wall_ms < goal_ms ? "ok" : "MISSED");
   else
     std::printf("%-46s %9.1f %9.1f %8s %7s\n", what, timing.wall_ms, timing.cpu_ms, "-", "");
-}
-
-// One step of midpoint subdivision: every triangle into four, a new vertex at each edge's
-// midpoint (shared by the edge's two triangles). #V + #E vertices, 4 #F triangles.
-TriangleMesh midpoint_subdivision(const TriangleMesh& mesh) {
-  const Eigen::Index n = mesh.vertices.rows();
-  std::unordered_map<std::int64_t, int> edge_midpoint;
-  edge_midpoint.reserve(2 * mesh.triangles.rows());
-  std::vector<Eigen::Vector3d> midpoints;
-  const auto midpoint = [&](int a, int b) {
-    const std::int64_t key = std::int64_t(std::min(a, b)) * n + std::max(a, b);
-    const auto [it, inserted] = edge_midpoint.try_emplace(key, static_cast<int>(n + midpoints.size()));
-    if (inserted) midpoints.push_back(0.5 * (mesh.vertices.row(a) + mesh.vertices.row(b)).transpose());
-    return it->second;
-  };
-  TriangleMesh finer;
-  finer.triangles.resize(4 * mesh.triangles.rows(), 3);
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const int a = mesh.triangles(t, 0), b = mesh.triangles(t, 1), c = mesh.triangles(t, 2);
-    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    finer.triangles.row(4 * t + 0) << a, ab, ca;
-    finer.triangles.row(4 * t + 1) << b, bc, ab;
-    finer.triangles.row(4 * t + 2) << c, ca, bc;
-    finer.triangles.row(4 * t + 3) << ab, bc, ca;
-  }
-  finer.vertices.resize(n + static_cast<Eigen::Index>(midpoints.size()), 3);
-  finer.vertices.topRows(n) = mesh.vertices;
-  for (size_t i = 0; i < midpoints.size(); ++i) finer.vertices.row(n + i) = midpoints[i].transpose();
-  return finer;
 }
 
 // The system and right-hand sides SkinningSolver builds (skinning_weights.h):

@@ -3,11 +3,15 @@
 
 The meshes come from Debian's libcgal-demo package (CC0 data), downloaded with `apt-get
 download` (no installation), and are checked against the SHA-256 sums below. Meshes already in
-the cache with the right sum are left alone, so a second run costs nothing.
+the cache with the right sum are left alone, so a second run costs nothing. `--dragon` also
+puts the Stanford dragon (res2, from the Stanford 3D Scanning Repository) into the cache, from
+a local copy of `dragon_vrip_res2.ply.gz`, for the pipeline benchmark.
 
-    tools/fetch_meshes.py [--dir DIR]     (default ~/.cache/spheremesh/meshes)
+    tools/fetch_meshes.py [--dir DIR] [--dragon dragon_vrip_res2.ply.gz]
+                                          (DIR default ~/.cache/spheremesh/meshes)
 """
 import argparse
+import gzip
 import hashlib
 import pathlib
 import subprocess
@@ -28,7 +32,12 @@ MESHES = {
     "cow.off": "1c5a25c3047fc6b14dd0c962d3562b1796671422ab4634f9d46f9f23814cd54a",
     "eight.off": "58fa129fbd64d519034b12c73ecb463ae55832710aa34fddd0504debd044f71d",
     "elephant-with-holes.off": "0262a20c433534623af10f2b8b3aeb9067792486195cac47738bc6abea0cb8d0",
+    "armadillo.off": "6f7f3ca1abc506569466b72f2f59d49493a284e7376d7a7e23c08115ec8cec4e",
 }
+# A real scan that no Debian package carries: the Stanford dragon's "res2" (Stanford 3D Scanning
+# Repository), copied in from a local file with --dragon, checked and decompressed.
+DRAGON = "dragon_vrip_res2.ply"
+DRAGON_GZ_SHA256 = "c2ce8bd94d038d850ad23d2a5eef3e03f8333bb4023f08896f96a7b1d2e208cc"
 
 
 def sha256(path):
@@ -66,11 +75,25 @@ def extract(deb, workdir, names, cache):
             (cache / name).write_bytes(data)
 
 
+def copy_dragon(archive, cache):
+    data = archive.read_bytes()
+    if hashlib.sha256(data).hexdigest() != DRAGON_GZ_SHA256:
+        raise RuntimeError(f"{archive}: SHA-256 mismatch (expected the Stanford dragon res2)")
+    partial = cache / (DRAGON + ".partial")
+    partial.write_bytes(gzip.decompress(data))
+    partial.replace(cache / DRAGON)
+    print(f"decompressed {archive.name} into {cache / DRAGON}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dir", default=str(pathlib.Path.home() / ".cache/spheremesh/meshes"))
-    cache = pathlib.Path(parser.parse_args().dir)
+    parser.add_argument("--dragon", help="a local dragon_vrip_res2.ply.gz to check and decompress into DIR")
+    args = parser.parse_args()
+    cache = pathlib.Path(args.dir)
     cache.mkdir(parents=True, exist_ok=True)
+    if args.dragon:
+        copy_dragon(pathlib.Path(args.dragon), cache)
     names = missing(cache)
     if not names:
         print(f"all {len(MESHES)} meshes present in {cache}")
