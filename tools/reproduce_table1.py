@@ -189,7 +189,7 @@ def write_report(rows, out, tool, refine):
         f"`spheremesh approximate --refine {refine}`: "
         + ("the decimation's spheres, then that many steps of the level's last fit against the input"
            " and two peak rounds of as many on the distances beyond 0.7 of the largest"
-           " (docs/algorithm.md)." if refine > 0 else "the decimation's spheres, no last fit."),
+           " (docs/design.md)." if refine > 0 else "the decimation's spheres, no last fit."),
         "QEM: OpenMesh's decimater (quadrics + normal-flip veto) to as many vertices as spheres;",
         "where the input's holes stall its collapses above that (elephant-with-holes), `spheremesh",
         "qem` closes them and decimates the closed surface again.",
@@ -222,7 +222,7 @@ def write_report(rows, out, tool, refine):
     lines += [""] + (notes or ["Nothing: every model meets the goal."])
     if notes:
         lines += ["", "Why, and what would fix it, as far as it has been measured: "
-                  "[docs/algorithm.md, Known limits](algorithm.md#known-limits-measured)."]
+                  "[docs/design.md, Known limits](design.md#known-limits)."]
     lines += [
         "",
         "## Timings (seconds, wall clock, including reading the files)",

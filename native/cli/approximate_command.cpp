@@ -26,7 +26,7 @@ const char kUsage[] =
     "  --refine N    after extraction, N damped Gauss-Newton steps moving the spheres (centres\n"
     "                and radii, each within its bound) to reduce the squared distances between the\n"
     "                input and the union, both ways, then two rounds of N on the peak term below\n"
-    "                (docs/algorithm.md); default 8, 0 = the decimation's spheres; the complex\n"
+    "                (docs/design.md); default 8, 0 = the decimation's spheres; the complex\n"
     "                and the hierarchy are unchanged\n"
     "  --peak-weight W  in each round, distances beyond 0.7 times the largest (input points, and\n"
     "                the union's boundary seen from outside) pay W times more on their excess,\n"

@@ -29,8 +29,8 @@ constexpr double kSurfaceSampleBudget = 20000.0;
 // Grid cells along the union's longest side of the boundary mesh whose vertices are the peak
 // term's samples of the union: half the measure's default (spheremesh evaluate --resolution).
 constexpr int kPeakBoundaryResolution = 64;
-// Phases on the peak term, each on the boundary sampled anew (docs/algorithm.md, "The peak
-// phase": with one, elephant and bunny00 ended above their first phase's maximum).
+// Phases on the peak term, each on the boundary sampled anew (docs/design.md, "Peak
+// rounds": with one, elephant and bunny00 ended above their first phase's maximum).
 constexpr int kPeakRounds = 2;
 // Input points of the fit (InputPoints): past this many vertices, this many samples instead.
 constexpr int kFitPointBudget = 8192;

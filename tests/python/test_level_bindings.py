@@ -25,7 +25,7 @@ def read_off(path):
 vertices, triangles = read_off(pathlib.Path(__file__).resolve().parents[2] / "data" / "elephant.off")
 hierarchy = _spheremesh.Hierarchy(vertices, triangles)
 plain = hierarchy.level(45)
-assert _spheremesh.LAST_FIT_STEPS == 8  # approximate's --refine default (docs/algorithm.md)
+assert _spheremesh.LAST_FIT_STEPS == 8  # approximate's --refine default (docs/design.md, "Last fit of a level")
 refined = hierarchy.level(45, refine=_spheremesh.LAST_FIT_STEPS)
 
 # The last fit moves spheres, not the complex: same counts, edges, triangles and regions.

@@ -16,7 +16,7 @@ struct DecimationOptions {
   double sigma = 1.0;        // importance of curvature (paper §3.2); 0 = plain area weights
   double enrichment = 0.0;   // neighbourhood enrichment distance, fraction of the bbox diagonal
   // Weight of a pull of each sphere's centre toward its region's vertices, relative to the plane
-  // terms: keeps tube fits on the axis and chains on tubes (see docs/algorithm.md); 0 = plain SQEM.
+  // terms: keeps tube fits on the axis and chains on tubes (see docs/design.md, Point pull); 0 = plain SQEM.
   double point_pull = 1e-2;
   bool prevent_flips = true; // reject collapses that flip a surviving triangle
   int target_spheres = 0;    // stop at this many spheres; 0 = record the whole hierarchy
