@@ -29,7 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# Real meshes for tests and benchmarks (DATA.md), cached outside the source tree.
+# Real meshes for tests and benchmarks (docs/data.md), cached outside the source tree.
 set(SPHEREMESH_MESH_DIR "$ENV{HOME}/.cache/spheremesh/meshes" CACHE PATH "Cache of the real test meshes")
 
 add_subdirectory(native)

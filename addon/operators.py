@@ -1,4 +1,5 @@
-"""The operators of CONTRACT.md (approximate, build_rig, set_level) and the panel's others.
+"""The operators scripts rely on (docs/interfaces.md: approximate, build_rig, set_level) and the
+panel's others.
 
 Each checks its inputs first and reports an error with {'CANCELLED'} before changing anything;
 native errors (ValueError from bad input) become reports. All are undoable: the data they

@@ -14,7 +14,7 @@ import numpy as np
 
 from .display_builder import SOURCE_PROPERTY
 
-SPHERE_PROPERTY = "sphere_meshes_sphere"  # CONTRACT.md: on each handle, its sphere's index
+SPHERE_PROPERTY = "sphere_meshes_sphere"  # docs/interfaces.md: on each handle, its sphere's index
 MODIFIER_NAME = "Sphere Meshes Rig"
 ROOT_BONE = "root"
 PRIMITIVE_GROUP = re.compile(r"^(sphere|edge|triangle)\.\d+$")

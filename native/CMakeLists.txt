@@ -18,7 +18,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(spheremesh_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(spheremesh_core PRIVATE ${CHOLMOD_LIBRARY})
 
-# The command-line tool, written to build/spheremesh as CONTRACT.md fixes.
+# The command-line tool, written to build/spheremesh as docs/interfaces.md fixes.
 file(GLOB SPHEREMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(spheremesh ${SPHEREMESH_CLI_SOURCES})
 target_link_libraries(spheremesh PRIVATE spheremesh_core OpenMeshCore OpenMeshTools)

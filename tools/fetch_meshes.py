@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fetch the real test meshes of DATA.md into a cache outside the source tree.
+"""Fetch the real test meshes of docs/data.md into a cache outside the source tree.
 
 The meshes come from Debian's libcgal-demo package (CC0 data), downloaded with `apt-get
 download` (no installation), and are checked against the SHA-256 sums below. Meshes already in

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Reproduce the paper's Table 1 on the real meshes of DATA.md and write docs/results.md.
+"""Reproduce the paper's Table 1 on the real meshes of docs/data.md and write docs/results.md.
 
 For every mesh: `spheremesh approximate` at the paper's sphere count (camel 50, elk 45, hand 70,
 elephant 45, the others 50), `spheremesh qem` to as many vertices, `spheremesh evaluate` on
@@ -31,7 +31,7 @@ MESHES = [
     ("eight.off", 50, None),
     ("elephant-with-holes.off", 50, None),
 ]
-# SPEC §11 (the paper's Table 1): #V, SM H, M12, M21, QEM H, M12, M21 (percent of the diagonal).
+# The paper's Table 1: #V, SM H, M12, M21, QEM H, M12, M21 (percent of the diagonal).
 PAPER = {
     "Camel": (2020, 7.201, 0.465, 0.384, 12.477, 1.071, 0.576),
     "Elk": (5194, 2.560, 0.273, 0.289, 20.802, 2.199, 0.936),
@@ -65,7 +65,7 @@ def off_counts(path):
 
 
 # `spheremesh evaluate` without --json also prints the two one-sided maxima, which say on
-# which side a Hausdorff distance lies (the --json object is fixed by CONTRACT.md).
+# which side a Hausdorff distance lies (the --json object is fixed by docs/interfaces.md).
 EVALUATE_LINES = re.compile(
     r"hausdorff\s+(?P<hausdorff>[\d.]+) %\s+\(input->approx max (?P<h12>[\d.]+) %, "
     r"approx->input max (?P<h21>[\d.]+) %\)\s+m12\s+(?P<m12>[\d.]+) %.*?\s+m21\s+(?P<m21>[\d.]+) %", re.S)

@@ -1,4 +1,4 @@
-// spheremesh: the command-line face of the engine (CONTRACT.md). Dispatches to subcommands.
+// spheremesh: the command-line face of the engine (docs/interfaces.md). Dispatches to subcommands.
 #include <cstring>
 #include <iostream>
 

@@ -114,7 +114,7 @@ extern const bool leaf_kernels_built;
 }
 
 /// The importance part of a corner's weight, 11/18 K_own + 7/36 (K_next + K_previous): the
-/// exact integral over the corner's cell of an importance linear over the triangle (SPEC §3),
+/// exact integral over the corner's cell of an importance linear on the triangle (docs/design.md),
 /// per sixth of the triangle's double area. Fixed for a hierarchy, so a refit computes it once.
 inline double corner_importance_of(double own, double next, double previous) {
   return 11.0 / 18.0 * own + 7.0 / 36.0 * (next + previous);

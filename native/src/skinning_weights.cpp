@@ -84,7 +84,7 @@ void check_level(const SphereMeshLevel& level, Eigen::Index vertex_count) {
   validate_sphere_mesh(level.sphere_mesh);
 }
 
-// Signed distance from x to control primitive j's exact geometry (SPEC §1), negative inside.
+// Signed distance from x to control primitive j's exact geometry (docs/design.md), negative inside.
 double primitive_distance(const SphereMesh& sphere_mesh, int primitive, const Eigen::Vector3d& x) {
   const int sphere_count = static_cast<int>(sphere_mesh.spheres.rows());
   const int edge_count = static_cast<int>(sphere_mesh.edges.rows());

@@ -5,7 +5,7 @@
 namespace spheremesh {
 
 // A Cholesky pivot below this fraction of its diagonal entry counts as singular: relative, so
-// the test means the same for a model in millimetres or in kilometres (SPEC §4.3).
+// the test means the same for a model in millimetres or in kilometres (docs/design.md, Sphere fit).
 constexpr double kFitRelativePivot = 1e-9;
 // A "solution" farther than this many times the problem's own size from the merged pair is the
 // mark of a nearly free direction (a tube's axis) rather than a real optimum.

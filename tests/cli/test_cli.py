@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The command-line contract (CONTRACT.md): outputs, exit codes and one-line errors.
+"""The command-line contract (docs/interfaces.md): outputs, exit codes and one-line errors.
 
     test_cli.py SPHEREMESH_BINARY SOURCE_DIR
 """

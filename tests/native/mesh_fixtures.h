@@ -1,6 +1,6 @@
 #pragma once
 // Small meshes built in code, with known geometry, for the unit tests; and the real meshes of
-// DATA.md, found through SPHEREMESH_MESH_DIR (tools/fetch_meshes.py fills that cache).
+// docs/data.md, found through SPHEREMESH_MESH_DIR (tools/fetch_meshes.py fills that cache).
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>

@@ -1,4 +1,5 @@
-// Deformation by sphere transforms (SPEC §10): primitive transforms and linear blend skinning.
+// Deformation by sphere transforms (docs/skinning.md, Deformation): primitive transforms and
+// linear blend skinning.
 #include <gtest/gtest.h>
 
 #include <algorithm>

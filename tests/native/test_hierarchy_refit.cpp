@@ -1,4 +1,4 @@
-// Refit of a recorded hierarchy to new positions of the same mesh (SPEC §8).
+// Refit of a recorded hierarchy to new positions of the same mesh (docs/skinning.md, Refit).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -60,7 +60,7 @@ TEST(HierarchyRefit, TranslationMovesEverySphere) {
   }
 }
 
-// A rotation moves every sphere with it. The directional-width bound (SPEC §5) is measured
+// A rotation moves every sphere with it. The directional-width bound (docs/design.md) is measured
 // along a fixed set of 33 directions, so it is not rotation-invariant: a node whose radius sits
 // on that bound (the coarsest nodes of a tube) gets a slightly different bound after rotating,
 // and its sphere slides with it. Every other node must follow the motion to round-off.

@@ -1,4 +1,4 @@
-// The measure on real meshes (DATA.md) against a second, independent way of computing it.
+// The measure on real meshes (docs/data.md) against a second, independent way of computing it.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// Reading the formats of CONTRACT.md: OFF, OBJ (with n-gons), PLY (ASCII and binary), STL; and
+// Reading the formats of docs/interfaces.md: OFF, OBJ (n-gons), PLY (ASCII and binary), STL; and
 // one-line errors naming the file, the line or element, and the problem, for every bad file.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Cleaning flawed inputs (DATA.md): each flaw is either repaired with a count in the report or
+// Cleaning flawed inputs (docs/data.md): each flaw is either repaired with a count in the report or
 // rejected with a message; none crashes.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The real meshes of DATA.md at the paper's sphere counts: exact counts and a valid complex
+// The real meshes of docs/data.md at the paper's sphere counts: exact counts and a valid complex
 // whatever the mesh's flaws. Skips when the mesh cache is absent (tools/fetch_meshes.py).
 #include <gtest/gtest.h>
 

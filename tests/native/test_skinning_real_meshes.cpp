@@ -1,4 +1,4 @@
-// The rig on real meshes of DATA.md at the sphere counts of the paper's Table 1 (SPEC §11):
+// The rig on real meshes of docs/data.md at the sphere counts of the paper's Table 1:
 // skinning weights well formed on every vertex, and refit of the undeformed mesh exact.
 // Skipped when the mesh cache is absent (tools/fetch_meshes.py fills it).
 #include <gtest/gtest.h>

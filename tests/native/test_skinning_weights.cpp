@@ -1,4 +1,4 @@
-// Skinning weights of a level (SPEC §9): partition of unity, locality, invariance, components.
+// Skinning weights (docs/skinning.md): partition of unity, locality, invariance, components.
 #include <gtest/gtest.h>
 
 #include <cmath>

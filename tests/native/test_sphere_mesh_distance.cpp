@@ -73,7 +73,7 @@ TEST(RoundConeDistance, DegenerateCases) {
   EXPECT_NEAR(distance_to_round_cone({3, 0, 0}, p0, p1).signed_distance, 1.0, 1e-12);
 }
 
-// SPEC §1's slab: a point above the face at height d over the centres' plane gets d - r.
+// A slab (docs/design.md): a point above the face at height d over the centres' plane gets d - r.
 TEST(SlabDistance, PointAboveFaceGetsHeightMinusRadius) {
   const Eigen::Vector4d a = sphere(0, 0, 0, 0.25), b = sphere(2, 0, 0, 0.25), c = sphere(0, 2, 0, 0.25);
   for (double d : {2.0, 0.3, 0.1, -1.5}) {

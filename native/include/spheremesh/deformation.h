@@ -1,5 +1,5 @@
 #pragma once
-// Deformation by a sphere-mesh level (paper §5, SPEC §10): the user transforms spheres, the
+// Deformation by a sphere-mesh level (paper §5; docs/skinning.md): the user transforms spheres, the
 // edges and triangles follow them, and the mesh follows every primitive by linear blend
 // skinning with the weights of skinning_weights.h.
 #include <Eigen/Core>

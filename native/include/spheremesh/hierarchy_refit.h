@@ -1,5 +1,5 @@
 #pragma once
-// Refit of a recorded hierarchy to a deformed mesh (paper §5, SPEC §8): same connectivity, new
+// Refit of a recorded hierarchy to a deformed mesh (docs/skinning.md): same connectivity, new
 // positions; every node's sphere recomputed bottom-up without re-decimating.
 #include <array>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Skinning weights of a sphere-mesh level (paper §5, SPEC §9): every control primitive (sphere,
+// Skinning weights of a sphere-mesh level (docs/skinning.md): every control primitive (sphere,
 // wire edge, triangle) gets a weight field over the mesh by a screened Poisson diffusion of its
 // region's indicator,
 //   (L + lambda M) w_j = lambda M p_j,   lambda = 1 / (spread * bbd)^2,

@@ -1,5 +1,5 @@
 #pragma once
-// Distances to a sphere-mesh's geometry (paper §2, SPEC §1): a sphere, a round cone (the
+// Distances to a sphere-mesh's geometry (paper §2; docs/design.md): a sphere, a round cone (the
 // convex hull of two spheres), a slab (the convex hull of three spheres), and the union of a
 // whole sphere-mesh's primitives through a bounding-volume hierarchy.
 //

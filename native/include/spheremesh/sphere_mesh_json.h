@@ -1,5 +1,5 @@
 #pragma once
-// The sphere-mesh JSON file of CONTRACT.md:
+// The sphere-mesh JSON file of docs/interfaces.md:
 //   {"format": "spheremesh", "version": 1, "spheres": [[x,y,z,r],...], "edges": [[i,j],...],
 //    "triangles": [[i,j,k],...], ...}
 #include <string>
