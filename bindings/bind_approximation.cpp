@@ -151,7 +151,7 @@ IndexRows index_rows_from_array(const IndexArray& array, const char* what, int c
   else if (kind == 'u' && size == 2) copy_indices<uint16_t>(array, what, columns, minimum, limit, out);
   else if (kind == 'u' && size == 4) copy_indices<uint32_t>(array, what, columns, minimum, limit, out);
   else if (kind == 'u' && size == 8) copy_indices<uint64_t>(array, what, columns, minimum, limit, out);
-  else throw py::value_error(std::string(what) + " must hold integers, got dtype " + py::str(dtype).cast<std::string>());
+  else throw py::value_error(std::string(what) + " must hold integers, got dtype " + std::string(py::str(py::handle(dtype))));
   return rows;
 }
 

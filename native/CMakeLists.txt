@@ -19,8 +19,8 @@ target_include_directories(spheremesh_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(spheremesh_core PRIVATE ${CHOLMOD_LIBRARY})
 
 # The command-line tool, written to build/spheremesh as docs/interfaces.md fixes.
-file(GLOB SPHEREMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(spheremesh ${SPHEREMESH_CLI_SOURCES})
+add_executable(spheremesh cli/main.cpp cli/command_line.cpp cli/approximate_command.cpp
+               cli/evaluate_command.cpp cli/qem_command.cpp)
 target_link_libraries(spheremesh PRIVATE spheremesh_core OpenMeshCore OpenMeshTools)
 target_compile_options(spheremesh PRIVATE -Wall -Wextra)
 set_target_properties(spheremesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,20 +1,48 @@
-# Every test registers itself: the C++ files in native/ are globbed into one GoogleTest binary,
-# the Python files in addon/ run in headless Blender, the CLI scripts in cli/ run as they are.
+# Every test is listed here. The C++ unit tests need nothing outside the tree; the real-mesh suite
+# needs the meshes tools/fetch_meshes.py caches; the add-on's scripts run in headless Blender; the
+# CLI script runs as it is.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-
-file(GLOB SPHEREMESH_NATIVE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/native/*.cpp)
-add_executable(spheremesh_tests ${SPHEREMESH_NATIVE_TESTS})
 find_package(OpenMP REQUIRED)  # tests of what happens inside parallel regions
-target_link_libraries(spheremesh_tests PRIVATE spheremesh_core GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
-# The library's private kernels (native/src/leaf_kernels.h) are tested against their definitions.
-target_include_directories(spheremesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/native/src)
-target_compile_definitions(spheremesh_tests PRIVATE
-  SPHEREMESH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SPHEREMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Real meshes are fetched by tools/fetch_meshes.py into a cache outside the tree; tests that
-# need them skip with a message when the cache is absent (the fixture below fills it first).
-gtest_discover_tests(spheremesh_tests DISCOVERY_TIMEOUT 60
+
+function(spheremesh_test_binary name)
+  list(TRANSFORM ARGN PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/native/)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE spheremesh_core GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
+  # The library's private parts (native/src: kernels, CPU features) are tested too.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/native/src)
+  target_compile_definitions(${name} PRIVATE
+    SPHEREMESH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SPHEREMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+spheremesh_test_binary(spheremesh_unit_tests
+  test_approximation_error.cpp test_boundary_mesh.cpp test_decimation.cpp test_deformation.cpp
+  test_frame_invariance.cpp test_golden_outputs.cpp test_hierarchy_file.cpp test_hierarchy_refit.cpp
+  test_leaf_kernels.cpp test_level_refinement.cpp test_mesh_io.cpp test_mesh_preparation.cpp
+  test_option_limits.cpp test_parallel_exceptions.cpp test_qem_simplification.cpp
+  test_random_soups.cpp test_skinning_weights.cpp test_sphere_fit.cpp test_sphere_mesh_distance.cpp
+  test_sphere_mesh_json.cpp)
+gtest_discover_tests(spheremesh_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER -GoldenOutputs.*)
+
+# The pinned outputs, for every kernel build and for 1 and 2 threads: each must give the same
+# bits. A kernel build the processor lacks is reported as skipped.
+foreach(kernels baseline avx2 avx512)
+  foreach(threads 1 2)
+    add_test(NAME golden_outputs[${kernels},${threads}_threads]
+      COMMAND spheremesh_unit_tests --gtest_filter=GoldenOutputs.*)
+    set_tests_properties(golden_outputs[${kernels},${threads}_threads] PROPERTIES
+      ENVIRONMENT "SPHEREMESH_KERNELS=${kernels};OMP_NUM_THREADS=${threads}"
+      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  endforeach()
+endforeach()
+
+# Real meshes are fetched by tools/fetch_meshes.py into a cache outside the tree; the fixture
+# below fills it first, and a test whose mesh is absent skips with a message.
+spheremesh_test_binary(spheremesh_real_mesh_tests
+  test_last_fit_real_meshes.cpp test_measurement_real_meshes.cpp test_real_meshes.cpp
+  test_skinning_real_meshes.cpp)
+gtest_discover_tests(spheremesh_real_mesh_tests DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED real_meshes ENVIRONMENT "SPHEREMESH_MESH_DIR=${SPHEREMESH_MESH_DIR}")
 
 add_test(NAME fetch_real_meshes
@@ -24,7 +52,9 @@ set_tests_properties(fetch_real_meshes PROPERTIES FIXTURES_SETUP real_meshes)
 # The add-on's headless tests: every tests/addon/test_*.py runs in every Blender of the matrix
 # below, as addon[<blender>]/<test>. A Blender that is missing gets a test that fails and says
 # so: the matrix never passes by leaving one out. tools/run_tests.sh lists what ran.
-file(GLOB SPHEREMESH_ADDON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/addon/test_*.py)
+set(SPHEREMESH_ADDON_TESTS test_bad_inputs test_display test_export test_levels test_modifiers
+    test_object_transform test_rig test_scene_changes test_session)
+list(TRANSFORM SPHEREMESH_ADDON_TESTS REPLACE "(.+)" "${CMAKE_CURRENT_SOURCE_DIR}/addon/\\1.py")
 set(SPHEREMESH_EXTENSION_ZIP ${SPHEREMESH_EXTENSION_DIR}/sphere_meshes-${PROJECT_VERSION}-linux_x64.zip)
 set(SPHEREMESH_RUN_INSTALLED ${CMAKE_CURRENT_SOURCE_DIR}/addon/run_installed.py)
 
@@ -93,22 +123,20 @@ endif()
 
 # The add-on's Blender-free package (addon/core/): every tests/addon_core/test_*.py under plain
 # pytest in Debian's Python, as addon_core/<test>; no Blender and no native module.
-file(GLOB SPHEREMESH_ADDON_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/addon_core/test_*.py)
-foreach(test_script ${SPHEREMESH_ADDON_CORE_TESTS})
-  get_filename_component(test_name ${test_script} NAME_WE)
+foreach(test_name test_display_geometry test_modifier_stack test_names test_output_files test_topology
+                  test_validation test_vertex_weights)
   add_test(NAME addon_core/${test_name}
-    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${test_script})
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/addon_core/${test_name}.py)
 endforeach()
 
 # The Python module's own tests: every tests/python/test_*.py runs in the interpreter the module
 # is built for, importing it from the staged add-on.
 if(SPHEREMESH_BUILD_PYTHON)
   find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)  # the one bindings/ found
-  file(GLOB SPHEREMESH_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
-  foreach(test_script ${SPHEREMESH_PYTHON_TESTS})
-    get_filename_component(test_name ${test_script} NAME_WE)
+  foreach(test_name test_degenerate_entry_points test_degenerate_rig test_geometry_bindings
+                    test_index_arrays test_level_bindings test_native_locator)
     add_test(NAME python_${test_name}
-      COMMAND ${Python_EXECUTABLE} ${test_script} $<TARGET_FILE_DIR:_spheremesh>)
+      COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/${test_name}.py $<TARGET_FILE_DIR:_spheremesh>)
   endforeach()
 endif()
 

@@ -11,9 +11,7 @@ export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 seconds=${1:-45}
 shift || true
 build=build-sanitize
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DSPHEREMESH_BUILD_FUZZERS=ON \
-  -DSPHEREMESH_BUILD_PYTHON=OFF -DSPHEREMESH_BUILD_WHEELS=OFF -DSPHEREMESH_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" -j"$(nproc)" --target fuzzers >/dev/null
+bash tools/sanitizer_build.sh fuzzers
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=($(ls fuzz/corpus))
 work=$(mktemp -d)

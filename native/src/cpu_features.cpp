@@ -1,5 +1,8 @@
 #include "cpu_features.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <cpuid.h>
 #endif
@@ -26,10 +29,29 @@ CpuFeatures detect_cpu_features() {
   return features;
 }
 
+CpuFeatures capped_by_environment(CpuFeatures features) {
+  const char* cap = std::getenv("SPHEREMESH_KERNELS");
+  if (cap != nullptr && std::strcmp(cap, "baseline") == 0) return CpuFeatures{};
+  if (cap != nullptr && std::strcmp(cap, "avx2") == 0) features.avx512 = false;
+  return features;
+}
+
 }  // namespace
 
 const CpuFeatures& cpu_features() {
-  static const CpuFeatures features = detect_cpu_features();
+  static const CpuFeatures features = capped_by_environment(detect_cpu_features());
+  return features;
+}
+
+const char* kernel_build_name() {
+  const CpuFeatures& features = cpu_features();
+  return features.avx512 ? "avx512" : features.avx2 ? "avx2" : "baseline";
+}
+
+CpuFeatures capped_by_environment(CpuFeatures features) {
+  const char* cap = std::getenv("SPHEREMESH_KERNELS");
+  if (cap != nullptr && std::strcmp(cap, "baseline") == 0) return CpuFeatures{};
+  if (cap != nullptr && std::strcmp(cap, "avx2") == 0) features.avx512 = false;
   return features;
 }
 
