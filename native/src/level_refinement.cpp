@@ -732,7 +732,9 @@ class LastFit {
   SurfaceTerm term_;
   const TriangleMeshDistance to_input_;
   const std::vector<Eigen::Vector3d> input_normals_;
-  std::vector<SurfaceSample> decimation_seen_;  // seen_samples of the decimation's spheres
+  // seen_samples of the decimation's spheres, of the first phase's and of the kept ones: the
+  // peak rounds sample the boundary anew at each round's start, and the judgement reuses them.
+  std::vector<SurfaceSample> decimation_seen_, first_phase_seen_, kept_seen_;
 
   // The normal equations: the complex never changes, so neither does their pattern, and one
   // symbolic analysis (fill-reducing ordering) serves every factorisation.
@@ -791,9 +793,7 @@ void LastFit::validate(const TriangleMesh& mesh, const std::vector<int>& vertex_
 double LastFit::run() {
   evaluate(sphere_mesh_, nullptr, current_);
   if (options_.iterations == 0) return current_.value;
-  // The boundary seen around the decimation's spheres: where the peak rounds and the judgement
-  // sample the union (the samples move with the spheres).
-  if (options_.peak_weight > 0.0 || options_.no_worse_than_decimation) decimation_seen_ = seen_samples(sphere_mesh_);
+  if (options_.no_worse_than_decimation) decimation_seen_ = seen_samples(sphere_mesh_);
   run_phase();
   const SphereMesh after_first_phase = sphere_mesh_;
   if (options_.peak_weight > 0.0) run_peak_rounds();
@@ -943,17 +943,20 @@ double LastFit::round_start_largest() {
 // measured the smallest maximum.
 void LastFit::run_peak_rounds() {
   peak_.on = true;
-  peak_.boundary = decimation_seen_;
   SphereMesh best = sphere_mesh_;
   Evaluation best_evaluation;
   double best_largest = std::numeric_limits<double>::infinity();
   for (int round = 0;; ++round) {
+    // A phase moves the boundary: its samples are taken anew around the round's spheres.
+    peak_.boundary = seen_samples(sphere_mesh_);
+    if (round == 0) first_phase_seen_ = peak_.boundary;
     const double largest = round_start_largest();
     if (!(largest < best_largest)) {
       sphere_mesh_ = std::move(best);
       current_ = std::move(best_evaluation);
       return;
     }
+    kept_seen_ = peak_.boundary;
     best = sphere_mesh_;
     best_largest = largest;
     peak_.threshold = options_.peak_threshold * largest;
@@ -1009,15 +1012,16 @@ Judgement LastFit::judge(const SphereMesh& spheres, const std::vector<SurfaceSam
 
 // Checks the fit's result once on everything, as the measure does, against the decimation's
 // spheres: kept if no worse on any of the three figures, else the first phase's result if that
-// is no worse, else the decimation's spheres. The union's side is judged on the boundary seen
-// around the decimation's spheres, its samples moved with the spheres.
+// is no worse, else the decimation's spheres. Each candidate's union side is judged on the
+// boundary seen around its own spheres, as the measure sees it.
 void LastFit::keep_no_worse_than_decimation(const SphereMesh& after_first_phase) {
   SphereMesh decimation = sphere_mesh_;
   decimation.spheres = original_;
   const Judgement reference = judge(decimation, decimation_seen_);
-  if (judge(sphere_mesh_, decimation_seen_).no_worse_than(reference)) return;
+  if (options_.peak_weight == 0.0) kept_seen_ = seen_samples(sphere_mesh_);
+  if (judge(sphere_mesh_, kept_seen_).no_worse_than(reference)) return;
   peak_.on = false;
-  if (options_.peak_weight > 0.0 && judge(after_first_phase, decimation_seen_).no_worse_than(reference))
+  if (options_.peak_weight > 0.0 && judge(after_first_phase, first_phase_seen_).no_worse_than(reference))
     sphere_mesh_ = after_first_phase;
   else
     sphere_mesh_ = std::move(decimation);

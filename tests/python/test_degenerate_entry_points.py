@@ -52,9 +52,11 @@ MESHES = {
                np.array([[0, 1, 2], [0, 2, 3], [1, 3, 2], [0, 3, 1]], dtype=np.int32)),
 }
 
-# The exact outcome of building a hierarchy, for the meshes that have none.
-NO_HIERARCHY = {
-    "zero_area": "too small or too large for double precision (bounding-box diagonal 0)",
+# All points equal: no entry point has anything to work on, and each says so.
+ZERO_AREA_MESSAGES = {
+    "Hierarchy": "the mesh has no usable triangle (all are degenerate)",
+    "SkinningSolver": "skinning: the mesh is too small or too large for double precision (bounding-box diagonal 0)",
+    "approximation_error": "the mesh has no usable triangle (all are degenerate)",
 }
 
 IDENTITY = lambda count: (np.zeros((count, 3)), np.tile([1.0, 0, 0, 0], (count, 1)), np.ones(count))
@@ -98,19 +100,36 @@ def check_level(name, hierarchy, level, vertices, triangles):
     assert np.isfinite(boundary_vertices).all(), name
     assert boundary_triangles.size == 0 or boundary_triangles.max() < len(boundary_vertices), name
 
-    error = _spheremesh.approximation_error(vertices, input_triangles, spheres, edges, triangles,
-                                            samples=2000, resolution=16)
+    measure = lambda: _spheremesh.approximation_error(vertices, input_triangles, spheres, edges, triangles,
+                                                      samples=2000, resolution=16)
+    corners = vertices[input_triangles]
+    if np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1).sum() == 0:
+        message = value_error(measure)
+        assert message == "the input has no surface area", (name, message)
+        return
+    try:
+        error = measure()
+    except ValueError as refusal:
+        # A flat sheet gives slabs of no thickness, a sliver spheres of 1e-10: the measure's
+        # grid may see no surface in such a union, and then says so.
+        diagonal = np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0))
+        assert spheres[:, 3].max() < 1e-6 * diagonal, (name, spheres, refusal)
+        assert str(refusal) == "the sphere-mesh (all radii 0?) has no surface area", (name, refusal)
+        return
     assert set(error) == {"hausdorff", "m12", "m21"}, (name, error)
     assert all(np.isfinite(value) and value >= 0 for value in error.values()), (name, error)
     assert error["m12"] <= error["hausdorff"] + 1e-9 and error["m21"] <= error["hausdorff"] + 1e-9, (name, error)
 
 
 for name, (vertices, triangles) in MESHES.items():
-    if name in NO_HIERARCHY:
-        message = value_error(lambda: _spheremesh.Hierarchy(vertices, triangles))
-        assert NO_HIERARCHY[name] in message, (name, message)
-        message = value_error(lambda: _spheremesh.SkinningSolver(vertices, triangles))
-        assert NO_HIERARCHY[name] in message, (name, message)
+    if name == "zero_area":
+        one_sphere = (np.array([[0.5, 0.5, 0.5, 1.0]]), np.zeros((0, 2), np.int32), np.zeros((0, 3), np.int32))
+        for entry_point, call in (
+                ("Hierarchy", lambda: _spheremesh.Hierarchy(vertices, triangles)),
+                ("SkinningSolver", lambda: _spheremesh.SkinningSolver(vertices, triangles)),
+                ("approximation_error", lambda: _spheremesh.approximation_error(vertices, triangles, *one_sphere))):
+            message = value_error(call)
+            assert message == ZERO_AREA_MESSAGES[entry_point], (entry_point, message)
         continue
     hierarchy = _spheremesh.Hierarchy(vertices, triangles)
     assert 1 <= hierarchy.min_spheres <= hierarchy.max_spheres <= len(vertices), (name, hierarchy.report)

@@ -66,12 +66,12 @@ spheres = np.array([[0, 0, 0, 1], [1, 0, 0, 1]], dtype=np.float64)
 identity = (np.zeros((2, 3)), np.tile([1.0, 0, 0, 0], (2, 1)), np.ones(2))
 no_edges, no_triangles = np.zeros((0, 2), np.int32), np.zeros((0, 3), np.int32)
 message = value_error(lambda: _spheremesh.primitive_transforms(spheres, np.array([[0, 7]]), no_triangles, *identity))
-assert message == "edge 0 refers to sphere 7 but there are 2", message
+assert message == "edges[0, 1] = 7 is not in [0, 2)", message
 message = value_error(lambda: _spheremesh.primitive_transforms(spheres, no_edges, np.array([[0, 1, 100000000]]),
                                                                *identity))
-assert message == "triangle 0 refers to sphere 100000000 but there are 2", message
+assert message == "triangles[0, 2] = 100000000 is not in [0, 2)", message
 message = value_error(lambda: _spheremesh.primitive_transforms(spheres, np.array([[-5, 1]]), no_triangles, *identity))
-assert message == "edge 0 refers to sphere -5 but there are 2", message
+assert message == "edges[0, 0] = -5 is not in [0, 2)", message
 
 # A mesh of one point has no scale to spread weights over.
 point = np.ones((3, 3))
