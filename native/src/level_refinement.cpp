@@ -634,6 +634,8 @@ InputPoints fit_points(const TriangleMesh& mesh, const Eigen::VectorXd& vertex_a
 // units, the Hausdorff distance (the larger one-sided maximum) and the two area-weighted means.
 // The union's side is measured on samples of its boundary seen from outside (enclosed voids
 // filled, as the measure fills them).
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
 struct Judgement {
   double hausdorff = 0.0, mean_input_to_union = 0.0, mean_union_to_input = 0.0;
 
@@ -1007,6 +1009,9 @@ Judgement LastFit::judge(const SphereMesh& spheres, const std::vector<SurfaceSam
       return std::pair{0.0, 0.0};  // covered
     return std::pair{to_input_.closest(x).distance, seen[i].area};
   });
+  // A union without volume (radius-0 spheres) has no boundary to sample, and the measure refuses
+  // it: its union side, hence H, counts as unbounded, so that any fit with volume may replace it.
+  if (seen.empty()) return Judgement{kUnbounded, input.mean, kUnbounded};
   return Judgement{std::max({input.largest, fit.largest, inside.largest, boundary.largest}), input.mean, boundary.mean};
 }
 
