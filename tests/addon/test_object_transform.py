@@ -91,10 +91,12 @@ for label, matrix in transforms.items():
     bpy.context.view_layer.update()
     error, baked_error = rig_error(transformed), rig_error(baked)
     print(f"test_object_transform: {label}: H, M12, M21 = {error.round(3)} %, baked {baked_error.round(3)} %")
-    # The engine sees the same world-space mesh (up to float32 rounding of the baked copy).
+    # The engine sees the same world-space mesh (up to float32 rounding of the baked copy), and
+    # the rig fits it as well. (The spheres themselves may differ more than that rounding: the
+    # last fit's rounds are discrete choices.)
+    seen = [session_state.session_of(obj).hierarchy.prepared_vertices for obj in (transformed, baked)]
+    assert np.abs(seen[0] - seen[1]).max() < 1e-6 * blender_scene.bounding_box_diagonal(baked_vertices), label
     assert np.abs(error - baked_error).max() < 0.05 + 0.02 * baked_error.max(), (label, error, baked_error)
-    assert np.abs(blender_scene.handle_spheres(transformed) - blender_scene.handle_spheres(baked)).max() \
-        < 1e-3 * blender_scene.bounding_box_diagonal(baked_vertices), label
     check_posing(transformed)
 
 # x1000 and far away: the same level (sphere count, connectivity) and the same weights.
