@@ -10,6 +10,8 @@ cd "$(dirname "$0")/.."
 # Debian's own tools only: a Python earlier on PATH (pyenv, a venv) would become the stdlib of
 # Debian's Blender, which embeds the system Python and finds its prefix through PATH.
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
+# ccache keys on paths relative to the checkout, so that a fresh clone reuses earlier builds.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 bash tools/install_dependencies.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
