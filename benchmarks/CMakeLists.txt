@@ -17,3 +17,5 @@ target_link_libraries(skinning_benchmark PRIVATE spheremesh_core ${CHOLMOD_LIBRA
 #   build/benchmarks/pipeline_benchmark ~/.cache/spheremesh/meshes [--busy-core]
 add_executable(pipeline_benchmark pipeline_benchmark.cpp)
 target_link_libraries(pipeline_benchmark PRIVATE spheremesh_core meshoptimizer::meshoptimizer)
+# It runs the engine with the CLI's OpenMP wait policy (native/cli/passive_waiting.h).
+target_include_directories(pipeline_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/native/cli)

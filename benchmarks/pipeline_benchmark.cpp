@@ -11,7 +11,8 @@
 // the Stanford dragon "res2" (Stanford 3D Scanning Repository), put into the cache by
 // `tools/fetch_meshes.py --dragon dragon_vrip_res2.ply.gz`; missing meshes are listed.
 // --busy-core runs a process that keeps one core busy beside the benchmark, as an artist's
-// machine always has something else running.
+// machine always has something else running. The engine runs with the CLI's OpenMP wait policy
+// (passive unless OMP_WAIT_POLICY says otherwise: native/cli/passive_waiting.h).
 //
 //   pipeline_benchmark [MESH_DIR] [--repeat N] [--busy-core]   (MESH_DIR default ~/.cache/spheremesh/meshes)
 #include <meshoptimizer.h>
@@ -28,6 +29,7 @@
 
 #include "heap_accounting.h"
 #include "midpoint_subdivision.h"
+#include "passive_waiting.h"
 #include "spheremesh/collapse_hierarchy.h"
 #include "spheremesh/decimation.h"
 #include "spheremesh/level_refinement.h"
@@ -70,6 +72,7 @@ pid_t start_busy_process() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  spheremesh::restart_with_passive_openmp_waiting(argv);
   std::string dir = std::string(std::getenv("HOME") ? std::getenv("HOME") : ".") + "/.cache/spheremesh/meshes";
   int repeat = 3;
   bool busy_core = false;
@@ -88,8 +91,8 @@ int main(int argc, char** argv) {
                                   {"bunny00", "bunny00.off", false},
                                   {"armadillo subdivided", "armadillo.off", true},
                                   {"dragon res2", "dragon_vrip_res2.ply", false}};
-  std::printf("%d spheres, best of %d runs%s; times in ms\n", kSpheres, repeat,
-              busy_core ? ", one core kept busy by another process" : "");
+  std::printf("%d spheres, best of %d runs%s, OMP_WAIT_POLICY=%s; times in ms\n", kSpheres, repeat,
+              busy_core ? ", one core kept busy by another process" : "", std::getenv("OMP_WAIT_POLICY"));
   std::printf("%-21s %9s %7s %7s %9s %7s %8s %10s %11s %10s %9s %8s\n", "mesh", "triangles", "read", "prep",
               "hierarchy", "fit", "meshopt", "fit/hier", "dflt/ref0", "hier/mopt", "e2e/mopt", "B/tri");
   for (const BenchmarkMesh& entry : meshes) {

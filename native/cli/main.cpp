@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "passive_waiting.h"
 
 namespace {
 
@@ -27,6 +28,7 @@ void print_usage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  spheremesh::restart_with_passive_openmp_waiting(argv);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     print_usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
