@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
                                   {"armadillo subdivided", "armadillo.off", true},
                                   {"dragon res2", "dragon_vrip_res2.ply", false}};
   std::printf("%d spheres, best of %d runs%s, OMP_WAIT_POLICY=%s; times in ms\n", kSpheres, repeat,
-              busy_core ? ", one core kept busy by another process" : "", std::getenv("OMP_WAIT_POLICY"));
+              busy_core ? ", one core kept busy by another process" : "",
+              std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "unset");
   std::printf("%-21s %9s %7s %7s %9s %7s %8s %10s %11s %10s %9s %8s\n", "mesh", "triangles", "read", "prep",
               "hierarchy", "fit", "meshopt", "fit/hier", "dflt/ref0", "hier/mopt", "e2e/mopt", "B/tri");
   for (const BenchmarkMesh& entry : meshes) {
