@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 #include "spheremesh/errors.h"
+#include "spheremesh/option_limits.h"
 
 namespace spheremesh {
 namespace {
@@ -123,7 +125,17 @@ CollapseHierarchy deserialize_hierarchy(const std::string& bytes, std::vector<in
       std::any_of(h.collapse_cost.begin(), h.collapse_cost.end(), [](double v) { return std::isnan(v); })) {
     throw InputError("hierarchy data holds an option, a scale, an importance or a sphere that is not a valid number");
   }
+  // The decimation's documented ranges (option_limits.h): a refit with a point pull of 1e228
+  // overflows.
+  check_option(kSigmaRange, h.options.sigma);
+  check_option(kEnrichmentRange, h.options.enrichment);
+  check_option(kPointPullRange, h.options.point_pull);
   h.mesh.vertices = Eigen::Map<const Vertices>(vertices.data(), n, 3);
+  if ((h.mesh.vertices.rowwise() - h.normalization.centre.transpose()).cwiseAbs().maxCoeff() >
+      kFrameReach * h.normalization.scale) {
+    throw InputError("hierarchy data holds a vertex more than " + std::to_string(static_cast<long long>(kFrameReach)) +
+                     " bounding-box diagonals from its frame");
+  }
   h.mesh.triangles = Eigen::Map<const Triangles>(triangles.data(), triangles.size() / 3, 3);
   validate_mesh(h.mesh);
   h.importance = Eigen::Map<const Eigen::VectorXd>(importance.data(), n);

@@ -41,12 +41,19 @@ void check_refit_input(const CollapseHierarchy& hierarchy, const Vertices& verti
   constexpr Eigen::Index kChunk = 1 << 14;
   const Eigen::Index count = vertices.size();
   bool finite = true;
-#pragma omp parallel for schedule(static) reduction(&& : finite)
+  double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(&& : finite) reduction(max : largest)
   for (Eigen::Index begin = 0; begin < count; begin += kChunk) {
     const auto part = Eigen::Map<const Eigen::ArrayXd>(vertices.data() + begin, std::min(kChunk, count - begin));
     finite = finite && (part * 0.0).sum() == 0.0;
+    largest = std::max(largest, part.abs().maxCoeff());
   }
   if (!finite) throw InputError("refit: a vertex coordinate is not finite");
+  const Normalization& frame = hierarchy.normalization;
+  if (largest > frame.centre.cwiseAbs().maxCoeff() + kFrameReach * frame.scale) {
+    throw InputError("refit: a vertex lies more than " + std::to_string(static_cast<long long>(kFrameReach)) +
+                     " bounding-box diagonals from the mesh the hierarchy was built on");
+  }
 }
 
 }  // namespace

@@ -87,3 +87,23 @@ TEST(HierarchyFile, RefusesDamagedData) {
   EXPECT_EQ(refusal(zero_scale),
             "hierarchy data holds an option, a scale, an importance or a sphere that is not a valid number");
 }
+
+// Found by fuzz/hierarchy_bytes_fuzzer.cpp (corpus/hierarchy_bytes/point_pull_1e228.bin): a
+// point pull of 1e228 was read back, and the refit's quadrics overflowed to NaN spheres. Every
+// option is held to its documented range, as where it is first given.
+TEST(HierarchyFile, RefusesOptionsOutsideTheirRanges) {
+  CollapseHierarchy h = icosahedron_hierarchy(0);
+  std::vector<int> prepared_vertex;
+  const auto refusal = [&](const CollapseHierarchy& damaged) {
+    return test::input_error_message([&] { deserialize_hierarchy(serialize_hierarchy(damaged, {}), prepared_vertex); });
+  };
+  CollapseHierarchy pull = h;
+  pull.options.point_pull = 5.7e228;
+  EXPECT_EQ(refusal(pull), "point_pull must be in [0, 1000], got 5.7e+228");
+  CollapseHierarchy sigma = h;
+  sigma.options.sigma = 1001.0;
+  EXPECT_EQ(refusal(sigma), "sigma must be in [0, 1000], got 1001");
+  CollapseHierarchy enrichment = h;
+  enrichment.options.enrichment = 0.75;
+  EXPECT_EQ(refusal(enrichment), "enrichment must be in [0, 0.5], got 0.75");
+}

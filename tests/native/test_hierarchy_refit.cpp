@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 
+#include "input_error_message.h"
 #include "skinning_test_shapes.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/hierarchy_refit.h"
@@ -137,4 +138,22 @@ TEST(HierarchyRefit, RejectsWrongVertexCountAndNonFiniteCoordinates) {
   bad(0, 1) = std::nan("");
   EXPECT_THROW(refit_hierarchy(hierarchy, bad), InputError);
   EXPECT_TRUE(hierarchy.node_spheres == before);
+}
+
+// A vertex a million diagonals away is not a deformation of the mesh, and the quadrics of the
+// hierarchy's frame would overflow: refused, with the hierarchy untouched. A shift of a thousand
+// diagonals is a deformation like any other.
+TEST(HierarchyRefit, RejectsAVertexAMillionDiagonalsAway) {
+  CollapseHierarchy hierarchy = test::whole_hierarchy(test::tube(2.0, 0.4, 10, 8));
+  const Spheres before = hierarchy.node_spheres;
+  const double diagonal = hierarchy.normalization.scale;
+  Vertices far = hierarchy.mesh.vertices;
+  far(3, 0) += 2e6 * diagonal;
+  EXPECT_EQ(test::input_error_message([&] { refit_hierarchy(hierarchy, far); }),
+            "refit: a vertex lies more than 1000000 bounding-box diagonals from the mesh the hierarchy was built on");
+  EXPECT_TRUE(hierarchy.node_spheres == before);
+  Vertices shifted = hierarchy.mesh.vertices;
+  shifted.col(0).array() += 1e3 * diagonal;
+  refit_hierarchy(hierarchy, shifted);
+  EXPECT_TRUE(hierarchy.node_spheres.allFinite());
 }

@@ -29,6 +29,10 @@ struct Normalization {
   double scale = 1.0;  // the input's bounding-box diagonal (1 for a degenerate box)
 };
 
+/// How far a vertex may lie from the frame a hierarchy was built in, in its diagonals, for a
+/// refit or in stored data: farther is no deformation, and the frame's quadrics would overflow.
+constexpr double kFrameReach = 1e6;
+
 struct CollapseHierarchy {
   TriangleMesh mesh;               // the prepared mesh the hierarchy was built on (input units)
   DecimationOptions options;
