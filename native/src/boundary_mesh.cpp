@@ -483,8 +483,9 @@ bool reaches_exterior(const BoundaryMesh& boundary, const SphereMeshDistance& di
   const Eigen::Vector3d cell_position = (point - grid.origin) / grid.cell;
   std::array<int, 3> low;
   for (int axis = 0; axis < 3; ++axis) {
+    // Outside the grid (checked before the conversion, which would overflow far away).
+    if (!(cell_position[axis] >= 0.0 && cell_position[axis] < grid.cells[axis])) return false;
     low[axis] = static_cast<int>(std::floor(cell_position[axis]));
-    if (low[axis] < 0 || low[axis] >= grid.cells[axis]) return false;
   }
   // Sphere tracing toward each reached corner: a step never exceeds the clearance, so it never
   // crosses a surface; a clearance below kBlocked cells, or a trace longer than kTraceSteps,

@@ -145,6 +145,9 @@ TEST(BoundaryMesh, ReachesExteriorStopsAtWallsOfNoThickness) {
   EXPECT_FALSE(reaches_exterior(boundary, distance, Eigen::Vector3d::Zero()));
   EXPECT_TRUE(reaches_exterior(boundary, distance, 1.25 * centroid));
   EXPECT_FALSE(reaches_exterior(boundary, distance, Eigen::Vector3d(3.0, 0.0, 0.0))) << "outside the grid";
+  // Far outside: its cell index would overflow an int (undefined behaviour, found by the
+  // hierarchy_mesh fuzzer, whose input is kept in its corpus).
+  EXPECT_FALSE(reaches_exterior(boundary, distance, Eigen::Vector3d(6.8e14, 0.0, 0.0)));
   const Eigen::Vector3d in_slab = shell.spheres.row(shell.triangles(5, 0)).head<3>().transpose();
   EXPECT_FALSE(reaches_exterior(boundary, distance, in_slab));
   EXPECT_THROW(reaches_exterior(boundary_mesh(distance, 48), distance, centroid), InputError);
