@@ -29,6 +29,7 @@ struct FuzzCase {
   DecimationOptions options;
   uint8_t level_choice = 0;
   bool refine = false;
+  bool judge = false;
   bool skin = false;
 };
 
@@ -58,6 +59,7 @@ bool decode(const uint8_t* data, size_t size, FuzzCase& out) {
   out.options.point_pull = (flags & 8) ? 0.0 : DecimationOptions().point_pull;
   out.refine = flags & 16;
   out.skin = flags & 32;
+  out.judge = flags & 64;
   return true;
 }
 
@@ -103,10 +105,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   SphereMeshLevel level = extract_level(hierarchy, sphere_count);
   check_level(level, sphere_count, vertex_count);
   if (input.refine) {
-    // One step, no peak rounds: the fit's every stage at a cost a fuzzer can repeat.
+    // One step, no peak rounds: the fit's every stage at a cost a fuzzer can repeat. The
+    // judgement's two boundary meshes cost a hundred times more under the sanitizers, so only
+    // the inputs that ask for it pay for it.
     LevelRefinementOptions refinement;
     refinement.iterations = 1;
     refinement.peak_weight = 0.0;
+    refinement.no_worse_than_decimation = input.judge;
     const double objective = refine_level_spheres(hierarchy.mesh, level.vertex_sphere, level.sphere_mesh, refinement);
     FUZZ_REQUIRE(std::isfinite(objective));
     check_level(level, sphere_count, vertex_count);
