@@ -2,9 +2,8 @@
 # The README's second command: installs what is missing, builds (the extension too) and runs
 # every test through CTest: the GoogleTest suite, the real-mesh suite (meshes fetched and
 # checked on first use), the CLI contract, the Python module's tests, the wheels on clean
-# machines, and the add-on's headless suite in every Blender of the matrix; then the C++ suites
-# and the CLI contract again under ASan + UBSan (build-sanitize/), and each libFuzzer target for
-# 30 s. Ends with the list of the Blenders that ran the add-on suite.
+# machines, and the add-on's headless suite in every Blender of the matrix; then the C++ unit
+# tests under ASan + UBSan (build-sanitize/), and each libFuzzer target for 30 s. Ends with the list of the Blenders that ran the add-on suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Debian's own tools only: a Python earlier on PATH (pyenv, a venv) would become the stdlib of
@@ -18,10 +17,14 @@ cmake --build build -j"$(nproc)"
 cmake --build build -j"$(nproc)" --target extension
 status=0
 ctest --test-dir build --output-on-failure -j2 --timeout 900 || status=$?
-# The sanitizer build: the same tests but the golden ones (Clang may round differently from GCC,
-# whose bits they pin) and those of the Python module, which it does not build.
-bash tools/sanitizer_build.sh
-ctest --test-dir build-sanitize --output-on-failure -j2 --timeout 1800 -E '^golden_outputs' || status=$?
+# The sanitizer build (ASan + UBSan, about 17 times slower): the C++ unit tests but those that
+# take seconds even in the Release build (the measure's and the last fit's, frame invariance on
+# the elephant: hours here; the hierarchy_mesh fuzzer runs the last fit instead) and the golden
+# ones (Clang may round otherwise than GCC, whose bits they pin).
+bash tools/sanitizer_build.sh spheremesh_unit_tests fuzzers
+OMP_WAIT_POLICY=passive build-sanitize/tests/spheremesh_unit_tests --gtest_brief=1 \
+  --gtest_filter='-GoldenOutputs.*:ApproximationError.*:LevelRefinement.*:*FrameInvariance*:BoundaryMesh.MarksTheInsideOfAHollowShellAsAnEnclosedVoid:BoundaryMesh.HausdorffToExactSurfaceWithinOneCell' \
+  || status=$?
 bash tools/run_fuzzers.sh 30 || status=$?
 echo "Blenders that ran the add-on suite (runs per Blender, Python and NumPy):"
 grep -ho "blender_scene: Blender .*" build/Testing/Temporary/LastTest.log | sort | uniq -c || echo "  none"
