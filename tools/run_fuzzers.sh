@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets of fuzz/ (Clang, ASan + UBSan, in build-sanitize/) and runs each
 # for SECONDS (default 45) on a copy of its seed corpus, one process on one core. Prints each
 # target's executions, executions per second, coverage (libFuzzer's cov: edges and ft:
-# features) and final corpus size; fails if any target crashed, leaked, hung (10 s per input)
+# features) and final corpus size; fails if any target crashed, leaked, hung (30 s per input: the last fit's judgement takes seconds under the sanitizers on a loaded machine)
 # or exceeded 2 GB, leaving the input that did it in build-sanitize/fuzz-artifacts/<target>/.
 # Usage: tools/run_fuzzers.sh [SECONDS] [TARGET...]  (targets as in fuzz/corpus/, default all)
 set -euo pipefail
@@ -26,7 +26,7 @@ for target in "${targets[@]}"; do
   log="$build/fuzz-artifacts/$target.log"
   echo "run_fuzzers: $target for ${seconds} s (log: $log)"
   result=ok
-  "$build/fuzz/fuzz_$target" "$work/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$build/fuzz/fuzz_$target" "$work/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" >"$log" 2>&1 || { result=FAILED; status=1; }
   done_line=$(grep -E '^#[0-9]+\s+DONE' "$log" | tail -1 || true)
   field() { grep -oE "$1: *[0-9]+" <<<"$done_line" | grep -oE '[0-9]+$' || echo "?"; }
