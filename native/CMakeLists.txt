@@ -1,7 +1,8 @@
 # The core library: no Python, no Blender.
 include(engine_sources.cmake)
 add_library(spheremesh_core STATIC ${SPHEREMESH_ENGINE_SOURCES} ${SPHEREMESH_IO_SOURCES})
-target_include_directories(spheremesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Internal headers are included by their folder under src/ ("simd/leaf_kernels.h").
+target_include_directories(spheremesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(spheremesh_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE OpenMeshCore OpenMeshTools)
 target_compile_definitions(spheremesh_core PRIVATE _USE_MATH_DEFINES)
 # -fopenmp-simd: the width intervals' min/max loops vectorise without -ffast-math.

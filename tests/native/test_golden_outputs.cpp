@@ -17,7 +17,7 @@
 #include <sstream>
 #include <string>
 
-#include "cpu_features.h"
+#include "simd/cpu_features.h"
 #include "mesh_fixtures.h"
 #include "spheremesh/approximation.h"
 #include "spheremesh/hierarchy_refit.h"

@@ -1,4 +1,4 @@
-// The per-vertex kernels behind vertex_quadrics.h (native/src/leaf_kernels.h): each against its
+// The per-vertex kernels behind vertex_quadrics.h (native/src/simd/leaf_kernels.h): each against its
 // definition, and the AVX2 build against the baseline one, bit for bit (the decimation and a
 // refit must agree whichever runs).
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cstring>
 #include <random>
 
-#include "leaf_kernels.h"
+#include "simd/leaf_kernels.h"
 #include "mesh_fixtures.h"
 #include "spheremesh/mesh_adjacency.h"
 #include "spheremesh/sphere_fit.h"

@@ -8,7 +8,7 @@
 #include <new>
 
 #include "input_error_message.h"
-#include "parallel_exceptions.h"
+#include "core/parallel_exceptions.h"
 
 using namespace spheremesh;
 

@@ -1,4 +1,4 @@
-#include "mesh_reading.h"
+#include "io/mesh_reading.h"
 
 #include <charconv>
 #include <cmath>

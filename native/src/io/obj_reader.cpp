@@ -3,7 +3,7 @@
 // normals, groups, materials and lines are not part of the surface and are passed over.
 #include <string>
 
-#include "mesh_reading.h"
+#include "io/mesh_reading.h"
 
 namespace spheremesh::io {
 

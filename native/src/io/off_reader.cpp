@@ -1,7 +1,7 @@
 // OFF (Geomview's Object File Format), ASCII: an optional [ST][C][N]OFF keyword, the vertex,
 // face and edge counts, one vertex per line (x y z, then colours, normals or texture
 // coordinates, ignored) and one face per line (n, n corners, then an optional colour).
-#include "mesh_reading.h"
+#include "io/mesh_reading.h"
 
 #include "spheremesh/errors.h"
 

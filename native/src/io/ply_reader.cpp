@@ -9,7 +9,7 @@
 #include <cstring>
 #include <optional>
 
-#include "mesh_reading.h"
+#include "io/mesh_reading.h"
 #include "spheremesh/errors.h"
 
 namespace spheremesh::io {

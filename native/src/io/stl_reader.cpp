@@ -8,7 +8,7 @@
 #include <cstring>
 #include <unordered_map>
 
-#include "mesh_reading.h"
+#include "io/mesh_reading.h"
 #include "spheremesh/errors.h"
 
 namespace spheremesh::io {

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
-#include "leaf_kernels.h"
+#include "simd/leaf_kernels.h"
 
 namespace spheremesh::baseline_kernel {
-#include "leaf_kernels.inl"
+#include "simd/leaf_kernels.inl"
 }  // namespace spheremesh::baseline_kernel

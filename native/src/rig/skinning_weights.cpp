@@ -8,11 +8,11 @@
 
 #include <Eigen/Geometry>
 
-#include "parallel_exceptions.h"
+#include "core/parallel_exceptions.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/option_limits.h"
 #include "spheremesh/sphere_mesh_distance.h"
-#include "supernodal_cholesky.h"
+#include "rig/supernodal_cholesky.h"
 
 #ifdef _OPENMP
 #include <omp.h>

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "sphere_fit_conditioning.h"
+#include "simplify/sphere_fit_conditioning.h"
 
 namespace spheremesh {
 

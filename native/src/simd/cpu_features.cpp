@@ -1,4 +1,4 @@
-#include "cpu_features.h"
+#include "simd/cpu_features.h"
 
 #include <cstdlib>
 #include <cstring>

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leaf_kernels.h"
+#include "simd/leaf_kernels.h"
 
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__) && defined(__AVX512BW__)
 #define Eigen EigenAvx512Leaf
@@ -19,7 +19,7 @@
 
 namespace spheremesh::avx512_kernel {
 const bool leaf_kernels_built = true;
-#include "leaf_kernels.inl"
+#include "simd/leaf_kernels.inl"
 }  // namespace spheremesh::avx512_kernel
 #pragma GCC diagnostic pop
 #undef Eigen

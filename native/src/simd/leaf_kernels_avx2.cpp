@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leaf_kernels.h"
+#include "simd/leaf_kernels.h"
 
 #if defined(__AVX2__)
 #define Eigen EigenAvx2Leaf
@@ -13,7 +13,7 @@
 
 namespace spheremesh::avx2_kernel {
 const bool leaf_kernels_built = true;
-#include "leaf_kernels.inl"
+#include "simd/leaf_kernels.inl"
 }  // namespace spheremesh::avx2_kernel
 #undef Eigen
 #else

@@ -2,7 +2,7 @@
 // compiles this file alone with -mavx2 -mfma on x86-64. Eigen is renamed here so that its
 // templates, instantiated for AVX2, never merge at link time with the baseline ones of the
 // rest of the library (same names, different code: the linker would keep either).
-#include "supernodal_solve_kernel.h"
+#include "simd/supernodal_solve_kernel.h"
 
 #if defined(__AVX2__) && defined(__FMA__)
 #define Eigen EigenAvx2
@@ -10,7 +10,7 @@
 
 namespace spheremesh::avx2_kernel {
 const bool built = true;
-#include "supernodal_solve_kernel.inl"
+#include "simd/supernodal_solve_kernel.inl"
 }  // namespace spheremesh::avx2_kernel
 #undef Eigen
 #else

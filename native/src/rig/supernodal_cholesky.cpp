@@ -1,12 +1,12 @@
-#include "supernodal_cholesky.h"
+#include "rig/supernodal_cholesky.h"
 
 #include <algorithm>
 
 #include <Eigen/CholmodSupport>
 
-#include "cpu_features.h"
+#include "simd/cpu_features.h"
 #include "spheremesh/errors.h"
-#include "supernodal_solve_kernel.h"
+#include "simd/supernodal_solve_kernel.h"
 
 namespace spheremesh {
 

@@ -11,7 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "parallel_exceptions.h"
+#include "core/parallel_exceptions.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"

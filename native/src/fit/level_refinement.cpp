@@ -9,7 +9,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
-#include "parallel_exceptions.h"
+#include "core/parallel_exceptions.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"

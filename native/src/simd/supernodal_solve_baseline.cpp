@@ -1,8 +1,8 @@
 // The supernodal solve for the baseline target (see supernodal_solve_kernel.h).
 #include <Eigen/Core>
 
-#include "supernodal_solve_kernel.h"
+#include "simd/supernodal_solve_kernel.h"
 
 namespace spheremesh::baseline_kernel {
-#include "supernodal_solve_kernel.inl"
+#include "simd/supernodal_solve_kernel.inl"
 }  // namespace spheremesh::baseline_kernel

@@ -6,7 +6,7 @@
 #include <queue>
 #include <vector>
 
-#include "parallel_exceptions.h"
+#include "core/parallel_exceptions.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/option_limits.h"

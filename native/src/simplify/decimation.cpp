@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "leaf_kernels.h"
+#include "simd/leaf_kernels.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"

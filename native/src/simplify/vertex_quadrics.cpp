@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "cpu_features.h"
-#include "leaf_kernels.h"
+#include "simd/cpu_features.h"
+#include "simd/leaf_kernels.h"
 #include "spheremesh/mesh_adjacency.h"
 
 namespace spheremesh {

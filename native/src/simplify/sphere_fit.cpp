@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sphere_fit_conditioning.h"
+#include "simplify/sphere_fit_conditioning.h"
 
 namespace spheremesh {
 namespace {

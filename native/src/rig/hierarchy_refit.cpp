@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "leaf_kernels.h"
+#include "simd/leaf_kernels.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/sphere_fit.h"
 
