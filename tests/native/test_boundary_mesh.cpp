@@ -6,11 +6,12 @@
 #include <random>
 
 #include "closed_form_shapes.h"
+#include "measure/sphere_mesh_distance.h"
+#include "measure/surface_sampling.h"
+#include "measure/triangle_mesh_distance.h"
 #include "mesh_fixtures.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/errors.h"
-#include "spheremesh/surface_sampling.h"
-#include "spheremesh/triangle_mesh_distance.h"
 
 namespace spheremesh {
 namespace {

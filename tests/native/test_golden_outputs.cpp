@@ -17,8 +17,8 @@
 #include <sstream>
 #include <string>
 
-#include "simd/cpu_features.h"
 #include "mesh_fixtures.h"
+#include "simd/cpu_features.h"
 #include "spheremesh/approximation.h"
 #include "spheremesh/hierarchy_refit.h"
 #include "spheremesh/level_refinement.h"

@@ -6,10 +6,10 @@
 #include <cstring>
 #include <random>
 
-#include "simd/leaf_kernels.h"
 #include "mesh_fixtures.h"
+#include "simd/leaf_kernels.h"
+#include "simplify/sphere_fit.h"
 #include "spheremesh/mesh_adjacency.h"
-#include "spheremesh/sphere_fit.h"
 #include "spheremesh/vertex_quadrics.h"
 
 using namespace spheremesh;

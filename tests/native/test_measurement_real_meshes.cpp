@@ -6,13 +6,13 @@
 #include <limits>
 #include <string>
 
+#include "measure/sphere_mesh_distance.h"
+#include "measure/surface_sampling.h"
+#include "measure/triangle_mesh_distance.h"
 #include "spheremesh/approximation.h"
 #include "spheremesh/approximation_error.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/mesh_io.h"
-#include "spheremesh/sphere_mesh_distance.h"
-#include "spheremesh/surface_sampling.h"
-#include "spheremesh/triangle_mesh_distance.h"
 
 namespace spheremesh {
 namespace {

@@ -7,8 +7,8 @@
 #include <atomic>
 #include <new>
 
-#include "input_error_message.h"
 #include "core/parallel_exceptions.h"
+#include "input_error_message.h"
 
 using namespace spheremesh;
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <random>
 
-#include "spheremesh/sphere_fit.h"
+#include "simplify/sphere_fit.h"
 
 using namespace spheremesh;
 

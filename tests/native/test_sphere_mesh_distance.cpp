@@ -5,9 +5,9 @@
 #include <limits>
 #include <random>
 
+#include "measure/sphere_mesh_distance.h"
+#include "measure/triangle_mesh_distance.h"
 #include "spheremesh/errors.h"
-#include "spheremesh/sphere_mesh_distance.h"
-#include "spheremesh/triangle_mesh_distance.h"
 
 namespace spheremesh {
 namespace {

@@ -12,10 +12,14 @@
 #include <vector>
 
 #include "spheremesh/sphere_mesh.h"
-#include "spheremesh/sphere_mesh_distance.h"
 #include "spheremesh/triangle_mesh.h"
 
 namespace spheremesh {
+
+// The signed distance to a sphere-mesh's union, built once for many queries; internal to the
+// library (native/src/measure/sphere_mesh_distance.h), which the overloads below taking one
+// are for.
+class SphereMeshDistance;
 
 struct BoundaryMesh {
   TriangleMesh mesh;       // closed, consistently oriented (normals outward), edge-manifold

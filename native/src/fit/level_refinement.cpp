@@ -10,13 +10,13 @@
 #include <Eigen/SparseCore>
 
 #include "core/parallel_exceptions.h"
+#include "measure/sphere_mesh_distance.h"
+#include "measure/surface_sampling.h"
+#include "measure/triangle_mesh_distance.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/option_limits.h"
-#include "spheremesh/sphere_mesh_distance.h"
-#include "spheremesh/surface_sampling.h"
-#include "spheremesh/triangle_mesh_distance.h"
 #include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {

@@ -1,5 +1,5 @@
 // Top-down median-split BVH (flat arrays) and the box distance its queries prune with.
-#include "spheremesh/aabb_tree.h"
+#include "measure/aabb_tree.h"
 
 #include <algorithm>
 #include <numeric>

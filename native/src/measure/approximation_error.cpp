@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "core/parallel_exceptions.h"
+#include "measure/sphere_mesh_distance.h"
+#include "measure/surface_sampling.h"
+#include "measure/triangle_mesh_distance.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/errors.h"
-#include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"
-#include "spheremesh/sphere_mesh_distance.h"
-#include "spheremesh/surface_sampling.h"
-#include "spheremesh/triangle_mesh_distance.h"
+#include "spheremesh/option_limits.h"
 
 namespace spheremesh {
 

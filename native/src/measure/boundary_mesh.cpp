@@ -12,9 +12,10 @@
 #include <vector>
 
 #include "core/parallel_exceptions.h"
+#include "measure/sphere_mesh_distance.h"
 #include "spheremesh/errors.h"
-#include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"
+#include "spheremesh/option_limits.h"
 
 namespace spheremesh {
 

@@ -1,5 +1,5 @@
 // Closed-form distances to spheres, round cones and slabs, and the BVH over a sphere-mesh.
-#include "spheremesh/sphere_mesh_distance.h"
+#include "measure/sphere_mesh_distance.h"
 
 #include <algorithm>
 #include <cmath>

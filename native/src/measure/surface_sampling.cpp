@@ -1,5 +1,5 @@
 // Systematic area sampling with low-discrepancy placement inside each triangle.
-#include "spheremesh/surface_sampling.h"
+#include "measure/surface_sampling.h"
 
 #include <cmath>
 

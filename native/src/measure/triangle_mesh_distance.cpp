@@ -1,5 +1,5 @@
 // Point-triangle closest points and the BVH over a triangle mesh.
-#include "spheremesh/triangle_mesh_distance.h"
+#include "measure/triangle_mesh_distance.h"
 
 namespace spheremesh {
 

@@ -3,13 +3,15 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "rig/refit_plan.h"
 #include "simd/leaf_kernels.h"
+#include "simplify/sphere_fit.h"
 #include "spheremesh/errors.h"
-#include "spheremesh/sphere_fit.h"
 
 namespace spheremesh {
 namespace {
@@ -55,11 +57,11 @@ void refit_hierarchy(CollapseHierarchy& hierarchy, const Vertices& vertices) {
   HierarchyRefitter().refit(hierarchy, vertices);
 }
 
-HierarchyRefitter::SubtreeMesh HierarchyRefitter::mesh_piece(const CollapseHierarchy& hierarchy,
-                                                              const MeshAdjacency& adjacency,
-                                                              const std::vector<int>& leaves,
-                                                              std::vector<int>& local_vertex,
-                                                              std::vector<int>& local_triangle) {
+namespace refit {
+
+SubtreeMesh mesh_piece(const CollapseHierarchy& hierarchy, const MeshAdjacency& adjacency,
+                       const std::vector<int>& leaves, std::vector<int>& local_vertex,
+                       std::vector<int>& local_triangle) {
   const Triangles& triangles = hierarchy.mesh.triangles;
   SubtreeMesh piece;
   piece.vertices = leaves;
@@ -101,14 +103,7 @@ HierarchyRefitter::SubtreeMesh HierarchyRefitter::mesh_piece(const CollapseHiera
   return piece;
 }
 
-HierarchyRefitter::HierarchyRefitter() = default;
-HierarchyRefitter::~HierarchyRefitter() = default;
-HierarchyRefitter::HierarchyRefitter(const HierarchyRefitter&) = default;
-HierarchyRefitter::HierarchyRefitter(HierarchyRefitter&&) noexcept = default;
-HierarchyRefitter& HierarchyRefitter::operator=(const HierarchyRefitter&) = default;
-HierarchyRefitter& HierarchyRefitter::operator=(HierarchyRefitter&&) noexcept = default;
-
-HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hierarchy) {
+Plan make_plan(const CollapseHierarchy& hierarchy) {
   const int leaf_count = hierarchy.leaf_count;
   const int node_count = hierarchy.node_count();
   auto child = [&](int node, int which) { return hierarchy.children[node - leaf_count][which]; };
@@ -218,23 +213,39 @@ HierarchyRefitter::Plan HierarchyRefitter::make_plan(const CollapseHierarchy& hi
   return plan;
 }
 
+}  // namespace refit
+
+HierarchyRefitter::HierarchyRefitter() : cache_(std::make_unique<refit::Cache>()) {}
+HierarchyRefitter::~HierarchyRefitter() = default;
+HierarchyRefitter::HierarchyRefitter(const HierarchyRefitter& other)
+    : cache_(std::make_unique<refit::Cache>(other.cache_ ? *other.cache_ : refit::Cache())) {}
+HierarchyRefitter::HierarchyRefitter(HierarchyRefitter&& other) noexcept = default;
+HierarchyRefitter& HierarchyRefitter::operator=(const HierarchyRefitter& other) {
+  if (this != &other) cache_ = std::make_unique<refit::Cache>(other.cache_ ? *other.cache_ : refit::Cache());
+  return *this;
+}
+HierarchyRefitter& HierarchyRefitter::operator=(HierarchyRefitter&& other) noexcept = default;
+
 void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vertices) {
+  using namespace refit;
   check_refit_input(hierarchy, vertices);
+  if (!cache_) cache_ = std::make_unique<refit::Cache>();  // moved from
+  refit::Cache& cache = *cache_;
   const Normalization& normalization = hierarchy.normalization;
   const int leaf_count = hierarchy.leaf_count;
   const Triangles& triangles = hierarchy.mesh.triangles;
   static_assert(sizeof(hierarchy.children[0]) == 2 * sizeof(int));
-  if (triangles_.rows() != triangles.rows() || children_.size() != hierarchy.children.size() ||
-      importance_.size() != hierarchy.importance.size() ||
-      !same_values(triangles.data(), triangles_.data(), triangles.size()) ||
+  if (cache.triangles.rows() != triangles.rows() || cache.children.size() != hierarchy.children.size() ||
+      cache.importance.size() != hierarchy.importance.size() ||
+      !same_values(triangles.data(), cache.triangles.data(), triangles.size()) ||
       !same_values(reinterpret_cast<const int*>(hierarchy.children.data()),
-                   reinterpret_cast<const int*>(children_.data()), 2 * std::ptrdiff_t(children_.size())) ||
-      !same_values(hierarchy.importance.data(), importance_.data(), importance_.size())) {
-    plan_ = make_plan(hierarchy);
-    triangles_ = hierarchy.mesh.triangles;
-    children_ = hierarchy.children;
-    importance_ = hierarchy.importance;
-    pending_states_.resize(plan_.slot_count);
+                   reinterpret_cast<const int*>(cache.children.data()), 2 * std::ptrdiff_t(cache.children.size())) ||
+      !same_values(hierarchy.importance.data(), cache.importance.data(), cache.importance.size())) {
+    cache.plan = make_plan(hierarchy);
+    cache.triangles = hierarchy.mesh.triangles;
+    cache.children = hierarchy.children;
+    cache.importance = hierarchy.importance;
+    cache.pending_states.resize(cache.plan.slot_count);
   }
 
   // Every node from its children, subtree by subtree in parallel, then the nodes above. A
@@ -246,37 +257,37 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
   // bit for bit. Spheres go out in input units by the decimation's arithmetic.
   const LeafKernels& kernels = leaf_kernels();
   const double point_pull = hierarchy.options.point_pull;
-  staged_.resize(plan_.staged_count, 4);
+  cache.staged.resize(cache.plan.staged_count, 4);
   auto stage_sphere = [&](int at, const double* centre, double radius) {
     const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(centre) * normalization.scale + normalization.centre;
-    double* row = staged_.row(at).data();
+    double* row = cache.staged.row(at).data();
     row[0] = c.x();
     row[1] = c.y();
     row[2] = c.z();
     row[3] = radius * normalization.scale;
   };
 
-  const int subtree_count = static_cast<int>(plan_.subtree_offsets.size()) - 1;
+  const int subtree_count = static_cast<int>(cache.plan.subtree_offsets.size()) - 1;
   // Every thread's buffers are sized here, before the region, which then cannot throw
   // (std::bad_alloc escaping it would terminate the process).
-  buffers_.resize(omp_get_max_threads());
-  for (SubtreeBuffers& buffers : buffers_) {
-    buffers.positions.resize(3 * size_t(plan_.max_subtree_vertices));
-    buffers.projections.resize(kWidthDirectionCount * size_t(plan_.max_subtree_vertices));
-    buffers.planes.resize(kPlaneDoubles * size_t(plan_.max_subtree_triangles));
-    buffers.centroids.resize(kWidthDirectionCount * size_t(plan_.max_subtree_triangles));
-    buffers.stack.resize(plan_.max_stack_depth);
-    buffers.fits.resize(plan_.max_subtree_slots / 4);
-    buffers.slot_centres.resize(3 * size_t(plan_.max_subtree_slots));
+  cache.buffers.resize(omp_get_max_threads());
+  for (SubtreeBuffers& buffers : cache.buffers) {
+    buffers.positions.resize(3 * size_t(cache.plan.max_subtree_vertices));
+    buffers.projections.resize(kWidthDirectionCount * size_t(cache.plan.max_subtree_vertices));
+    buffers.planes.resize(kPlaneDoubles * size_t(cache.plan.max_subtree_triangles));
+    buffers.centroids.resize(kWidthDirectionCount * size_t(cache.plan.max_subtree_triangles));
+    buffers.stack.resize(cache.plan.max_stack_depth);
+    buffers.fits.resize(cache.plan.max_subtree_slots / 4);
+    buffers.slot_centres.resize(3 * size_t(cache.plan.max_subtree_slots));
   }
 #pragma omp parallel
   {
-    SubtreeBuffers& buffers = buffers_[omp_get_thread_num()];
+    SubtreeBuffers& buffers = cache.buffers[omp_get_thread_num()];
     std::vector<NodeState>& stack = buffers.stack;
 #pragma omp for schedule(dynamic, 1)
     for (int s = 0; s < subtree_count; ++s) {
-      const SubtreeMesh& piece = plan_.subtree_meshes[s];
-      const SubtreeFits& fits = plan_.subtree_fits[s];
+      const SubtreeMesh& piece = cache.plan.subtree_meshes[s];
+      const SubtreeFits& fits = cache.plan.subtree_fits[s];
       const int local_count = static_cast<int>(piece.vertices.size());
       for (int i = 0; i < local_count; ++i) {
         const int vertex = piece.vertices[i];
@@ -295,8 +306,8 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
       // Quadrics and widths in post-order (leaves in local order): each merge leaves its
       // quadric and radius bound in its slot's lane.
       int depth = 0, leaf = 0, merge = 0;
-      for (int k = plan_.subtree_offsets[s]; k < plan_.subtree_offsets[s + 1]; ++k) {
-        if (plan_.post_order[k] < leaf_count) {
+      for (int k = cache.plan.subtree_offsets[s]; k < cache.plan.subtree_offsets[s + 1]; ++k) {
+        if (cache.plan.post_order[k] < leaf_count) {
           NodeState& state = stack[depth++];
           kernels.cell_quadric(mesh, buffers.planes.data(), point_pull, leaf, state.quadric.a);
           kernels.cell_intervals_from_centroids(mesh, buffers.projections.data(), buffers.centroids.data(), leaf,
@@ -324,7 +335,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
         return ref >= 0 ? &buffers.positions[3 * ref] : &buffers.slot_centres[3 * size_t(~ref)];
       };
       const int slot_count = static_cast<int>(fits.slot_children.size());
-      const int first_stage = plan_.subtree_first_stage[s];
+      const int first_stage = cache.plan.subtree_first_stage[s];
       for (int group = 0; group < slot_count / 4; ++group) {
         FitLanes& lanes = buffers.fits[group];
         for (int lane = 0; lane < 4; ++lane) {
@@ -360,18 +371,18 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
           stage_sphere(first_stage + slot, sphere, sphere[3]);
         }
       }
-      const int root = plan_.post_order[plan_.subtree_offsets[s + 1] - 1];
-      NodeState& root_state = pending_states_[plan_.slot[root]];
+      const int root = cache.plan.post_order[cache.plan.subtree_offsets[s + 1] - 1];
+      NodeState& root_state = cache.pending_states[cache.plan.slot[root]];
       root_state = stack[0];
       root_state.centre = Eigen::Map<const Eigen::Vector3d>(
           centre_of(root < leaf_count ? 0 : ~fits.merge_slots.back()));
     }
   }
-  for (const int w : plan_.upper_nodes) {
+  for (const int w : cache.plan.upper_nodes) {
     const std::array<int, 2>& pair = hierarchy.children[w - leaf_count];
-    NodeState& state = pending_states_[plan_.slot[w]];
-    const NodeState& u = pending_states_[plan_.slot[pair[0]]];
-    const NodeState& v = pending_states_[plan_.slot[pair[1]]];
+    NodeState& state = cache.pending_states[cache.plan.slot[w]];
+    const NodeState& u = cache.pending_states[cache.plan.slot[pair[0]]];
+    const NodeState& v = cache.pending_states[cache.plan.slot[pair[1]]];
     state.quadric = u.quadric;
     state.quadric += v.quadric;
     state.widths = u.widths;
@@ -379,7 +390,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
                                                  v.widths.low.data(), v.widths.high.data());
     const SphereFit fit = fit_sphere(state.quadric, kRadiusBoundFactor * width, u.centre, v.centre);
     state.centre = fit.sphere.head<3>();
-    stage_sphere(plan_.staged_at[w - leaf_count], state.centre.data(), fit.sphere[3]);
+    stage_sphere(cache.plan.staged_at[w - leaf_count], state.centre.data(), fit.sphere[3]);
   }
 
   // Into node order: sequential stores, independent loads. A leaf is its vertex, mapped to
@@ -401,7 +412,7 @@ void HierarchyRefitter::refit(CollapseHierarchy& hierarchy, const Vertices& vert
     }
 #pragma omp for schedule(static)
     for (int k = 0; k < hierarchy.collapse_count(); ++k) {
-      spheres.row(leaf_count + k) = staged_.row(plan_.staged_at[k]);
+      spheres.row(leaf_count + k) = cache.staged.row(cache.plan.staged_at[k]);
     }
   }
 }

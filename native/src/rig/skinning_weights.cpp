@@ -9,10 +9,10 @@
 #include <Eigen/Geometry>
 
 #include "core/parallel_exceptions.h"
+#include "measure/sphere_mesh_distance.h"
+#include "rig/supernodal_cholesky.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/option_limits.h"
-#include "spheremesh/sphere_mesh_distance.h"
-#include "rig/supernodal_cholesky.h"
 
 #ifdef _OPENMP
 #include <omp.h>

@@ -5,8 +5,8 @@
 #include <Eigen/CholmodSupport>
 
 #include "simd/cpu_features.h"
-#include "spheremesh/errors.h"
 #include "simd/supernodal_solve_kernel.h"
+#include "spheremesh/errors.h"
 
 namespace spheremesh {
 

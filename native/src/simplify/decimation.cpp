@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "simd/leaf_kernels.h"
+#include "simplify/sphere_fit.h"
 #include "spheremesh/errors.h"
-#include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"
-#include "spheremesh/sphere_fit.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {

@@ -1,4 +1,4 @@
-#include "spheremesh/sphere_fit.h"
+#include "simplify/sphere_fit.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "spheremesh/aabb_tree.h"
+#include "measure/aabb_tree.h"
 #include "spheremesh/sphere_mesh.h"
 
 namespace spheremesh {

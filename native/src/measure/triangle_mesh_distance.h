@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "spheremesh/aabb_tree.h"
+#include "measure/aabb_tree.h"
 #include "spheremesh/triangle_mesh.h"
 
 namespace spheremesh {
