@@ -17,12 +17,12 @@ function(spheremesh_test_binary name)
 endfunction()
 
 spheremesh_test_binary(spheremesh_unit_tests
-  test_approximation_error.cpp test_boundary_mesh.cpp test_decimation.cpp test_deformation.cpp
-  test_frame_invariance.cpp test_golden_outputs.cpp test_hierarchy_file.cpp test_hierarchy_refit.cpp
-  test_leaf_kernels.cpp test_level_refinement.cpp test_mesh_io.cpp test_mesh_preparation.cpp
-  test_option_limits.cpp test_parallel_exceptions.cpp test_qem_simplification.cpp
-  test_random_soups.cpp test_skinning_weights.cpp test_sphere_fit.cpp test_sphere_mesh_distance.cpp
-  test_sphere_mesh_json.cpp)
+  test_approximation_error.cpp test_boundary_mesh.cpp test_decimation.cpp test_decimation_queues.cpp
+  test_deformation.cpp test_frame_invariance.cpp test_golden_outputs.cpp test_hierarchy_file.cpp
+  test_hierarchy_refit.cpp test_leaf_kernels.cpp test_level_refinement.cpp test_mesh_io.cpp
+  test_mesh_preparation.cpp test_option_limits.cpp test_parallel_exceptions.cpp
+  test_qem_simplification.cpp test_random_soups.cpp test_skinning_weights.cpp test_sphere_fit.cpp
+  test_sphere_mesh_distance.cpp test_sphere_mesh_json.cpp)
 gtest_discover_tests(spheremesh_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER -GoldenOutputs.*)
 
 # The pinned outputs, for every kernel build and for 1 and 2 threads: each must give the same
