@@ -1,6 +1,8 @@
 // Refit of a recorded hierarchy to new positions of the same mesh (docs/skinning.md, Refit).
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <Eigen/Geometry>
 
 #include "skinning_test_shapes.h"
@@ -137,4 +139,31 @@ TEST(HierarchyRefit, RejectsWrongVertexCountAndNonFiniteCoordinates) {
   bad(0, 1) = std::nan("");
   EXPECT_THROW(refit_hierarchy(hierarchy, bad), InputError);
   EXPECT_TRUE(hierarchy.node_spheres == before);
+}
+
+// A refitter's cached plan and buffers travel with it: a copy of one that has refitted gives
+// the same spheres as a fresh refit, a copy of one that has not too, and a refitter moved from
+// starts afresh instead of failing.
+TEST(HierarchyRefit, RefittersCopiedAndMovedFromRefitAlike) {
+  const CollapseHierarchy original = test::whole_hierarchy(test::tube(4.0, 0.4, 30, 16));
+  const Vertices moved = transformed(original.mesh.vertices,
+                                     Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                                     Eigen::Vector3d(0.5, 0.0, -1.0));
+  CollapseHierarchy expected = original;
+  refit_hierarchy(expected, moved);
+
+  HierarchyRefitter used;
+  CollapseHierarchy scratch = original;
+  used.refit(scratch, original.mesh.vertices);
+  HierarchyRefitter copied(used), assigned;
+  assigned = used;
+  HierarchyRefitter fresh_copy{HierarchyRefitter()};
+  HierarchyRefitter taken(std::move(used));
+  HierarchyRefitter* refitters[] = {&copied, &assigned, &fresh_copy, &taken, &used};
+  for (HierarchyRefitter* refitter : refitters) {
+    CollapseHierarchy refitted = original;
+    refitter->refit(refitted, moved);
+    EXPECT_TRUE(refitted.node_spheres == expected.node_spheres);
+    EXPECT_TRUE(refitted.mesh.vertices == moved);
+  }
 }

@@ -188,12 +188,9 @@ class Decimator {
         continue;
       }
       const PairQueue::Entry top = queue_.top();
-      // The next collapse is nearly always the next entry's (99.5% on refined_elephant): its
-      // scattered data is asked for a level at a time while this one runs.
       const PairQueue::Entry* next_entry = queue_.next_after_top();
       const PairQueue::Entry next = next_entry ? *next_entry : top;
-      prefetch_pair(next.node, next.partner);
-      prefetch_neighbour_lists(top.node, top.partner);
+      look_ahead(Lookahead::kBeforeFit, top, next);
       const SphereFit fit = fit_pair(top.node, top.partner);
       if (!allow_flips && flips_a_triangle(top.node, top.partner, fit.sphere.head<3>())) {
         rejected_since_seed = true;
@@ -201,9 +198,9 @@ class Decimator {
         continue;
       }
       const int w = collapse(top.node, top.partner, fit, record);
-      prefetch_pair_lists(next.node, next.partner);
+      look_ahead(Lookahead::kAfterCollapse, top, next);
       scan_pairs(w, false, true);
-      prefetch_pair_neighbourhood(next.node, next.partner);
+      look_ahead(Lookahead::kAfterScan, top, next);
       const int done = leaf_count_ - alive_count_;
       if (progress && done % 1024 == 0 && !progress(std::min(1.0, double(done) / total_work))) {
         throw Cancelled();
@@ -418,6 +415,27 @@ class Decimator {
       return;
     }
     push_remembered_best(u);
+  }
+
+  // The collapse loop's one prefetch hook, called between the steps of a collapse. The next
+  // collapse is nearly always the next entry's (`next`): its scattered data is asked for a
+  // level at a time, each level's addresses read from what the level before asked for, so that
+  // every level's loads have a step of work to arrive in. Before the fit, the current pair's
+  // neighbours' lists are asked for too (the merge renames entries in them).
+  enum class Lookahead { kBeforeFit, kAfterCollapse, kAfterScan };
+  void look_ahead(Lookahead step, const PairQueue::Entry& top, const PairQueue::Entry& next) const {
+    switch (step) {
+      case Lookahead::kBeforeFit:
+        prefetch_pair(next.node, next.partner);
+        prefetch_neighbour_lists(top.node, top.partner);
+        break;
+      case Lookahead::kAfterCollapse:
+        prefetch_pair_lists(next.node, next.partner);
+        break;
+      case Lookahead::kAfterScan:
+        prefetch_pair_neighbourhood(next.node, next.partner);
+        break;
+    }
   }
 
   // What scoring, testing and collapsing u and v reads first: each a load away from the slots.
