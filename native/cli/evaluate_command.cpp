@@ -1,6 +1,9 @@
 // spheremesh evaluate INPUT APPROX [--json] [--samples N] [--resolution R]
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "command_line.h"
 #include "commands.h"
@@ -12,6 +15,15 @@
 #include "spheremesh/sphere_mesh_json.h"
 
 namespace {
+
+// `value` to 9 significant digits: the figures are estimates from samples, and a reader should
+// not see more digits than they hold.
+double significant_digits(double value) {
+  std::ostringstream text;
+  text << std::setprecision(9) << value;
+  std::istringstream(text.str()) >> value;
+  return value;
+}
 
 const char kUsage[] =
     "spheremesh evaluate INPUT APPROX [--json] [--samples N] [--resolution R]\n"
@@ -78,8 +90,10 @@ int run_evaluate(int argc, char** argv) {
     const double hausdorff = error.hausdorff * percent, m12 = error.mean_input_to_approximation * percent,
                  m21 = error.mean_approximation_to_input * percent;
     if (args.has("--json")) {
-      std::cout << std::setprecision(9) << "{\"hausdorff\": " << hausdorff << ", \"m12\": " << m12
-                << ", \"m21\": " << m21 << "}\n";
+      const nlohmann::json figures = {{"hausdorff", significant_digits(hausdorff)},
+                                      {"m12", significant_digits(m12)},
+                                      {"m21", significant_digits(m21)}};
+      std::cout << figures.dump() << "\n";
     } else {
       std::cout << std::fixed << std::setprecision(4) << "hausdorff " << hausdorff << " %  (input->approx max "
                 << error.max_input_to_approximation * percent << " %, approx->input max "

@@ -125,8 +125,12 @@ class Approximate(unittest.TestCase):
             self.assertEqual(run("approximate", ELEPHANT, "--spheres", "45", "-o", str(out)).returncode, 0)
             result = run("evaluate", ELEPHANT, str(out), "--json", "--samples", "20000")
             self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual(result.stdout.count("\n"), 1, "one line")
             figures = json.loads(result.stdout)
             self.assertEqual(set(figures), {"hausdorff", "m12", "m21"})
+            # 9 significant digits at most: the figures are estimates from samples.
+            for value in figures.values():
+                self.assertEqual(value, float(f"{value:.9g}"))
             self.assertTrue(0 < figures["m12"] <= figures["hausdorff"] < 20)
 
 
