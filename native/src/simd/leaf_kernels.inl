@@ -1,4 +1,4 @@
-// Included by leaf_kernels_baseline.cpp and leaf_kernels_avx2.cpp inside their namespace (see
+// Included by leaf_kernels_baseline.cpp and leaf_kernels_isa.inl inside their namespace (see
 // leaf_kernels.h); `Eigen` may be renamed by the includer.
 
 namespace {
