@@ -25,23 +25,22 @@ struct LevelRefinementOptions {
   // A sphere's radius may grow to this many times its region's directional width (or up to
   // its decimation radius, if that is larger). The decimation bounds radii by 0.75 W̃ because
   // a quadric cannot tell a big sphere touching a small patch from a fitting one (paper §3.1);
-  // this fit measures the distances both ways, so it needs a bound only against runaway. At 3
-  // it binds on one model of the ten (eight); at 0.75 the spheres of thick parts stay small and
-  // their slabs a hollow shell (docs/design.md, "Last fit of a level", Bounds).
+  // this fit measures the distances both ways, so it needs a bound only against runaway: loose
+  // enough that it rarely binds, since the decimation's 0.75 keeps the spheres of thick parts
+  // small and their slabs a hollow shell (docs/design.md, "Last fit of a level", Bounds).
   double radius_bound_factor = 3.0;
   // A sphere's centre stays within this many times the larger of its region's directional
   // width and its decimation radius of where the decimation put it, plus what its radius grew
   // (a sphere growing into a thick part may follow the skin inward). Without it, a sphere can
-  // slide far along a thin part (a finger of the closed fist) and overhang there; at 1.25 the
-  // table's two worst maxima fall (hand 3.29 → 2.06, elephant-with-holes 3.31 → 2.49) and no
-  // other model's rises by more than 0.005 (docs/design.md, "Last fit of a level",
-  // Bounds). Large values (1e6) for none.
+  // slide far along a thin part (a finger of the closed fist) and overhang there, which is
+  // where the largest distances come from; a bound near 1 stops that while leaving the other
+  // spheres room to settle (docs/design.md, "Last fit of a level", Bounds). Large values
+  // (1e6) for none.
   double move_bound_factor = 1.25;
   // The peak rounds after the first phase: distances beyond peak_threshold × the largest at a
-  // round's start pay peak_weight times the area they stand for on their excess, squared. They
-  // lower the Hausdorff distance of nine models of the table and leave the tenth's (hand 2.06 →
-  // 1.75% of the diagonal), the means moving by 0.011 at most (docs/design.md, "Peak
-  // rounds"). 0 = none.
+  // round's start pay peak_weight times the area they stand for on their excess, squared: the
+  // first phase minimises mean distances, and these rounds then lower the largest one (the
+  // Hausdorff distance) at little cost to the means (docs/design.md, "Peak rounds"). 0 = none.
   double peak_weight = 1000.0;
   double peak_threshold = 0.7;  // in (0, 1]
   // Judge the result once on every input vertex and the union's seen boundary, as the measure

@@ -32,7 +32,9 @@ constexpr double kSurfaceSampleBudget = 20000.0;
 // term's samples of the union: half the measure's default (spheremesh evaluate --resolution).
 constexpr int kPeakBoundaryResolution = 64;
 // Phases on the peak term, each on the boundary sampled anew (docs/design.md, "Peak
-// rounds": with one, elephant and bunny00 ended above their first phase's maximum).
+// rounds", which has the figures): a round can raise the largest distance where its samples
+// did not look, and the next, on the boundary sampled around the moved spheres, can lower it
+// again; the best round is kept.
 constexpr int kPeakRounds = 2;
 // Input points of the fit (InputPoints): past this many vertices, this many samples instead.
 constexpr int kFitPointBudget = 8192;

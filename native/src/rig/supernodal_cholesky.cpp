@@ -15,9 +15,9 @@ SupernodalCholesky::SupernodalCholesky(const Eigen::SparseMatrix<double>& matrix
   if (matrix.rows() != matrix.cols()) throw InputError("Cholesky: the matrix is not square");
   cholmod_start(common_);
   common_->supernodal = CHOLMOD_SUPERNODAL;  // the solve below walks supernodes
-  // CHOLMOD's default tries METIS only when AMD's fill looks bad; on mesh Laplacians AMD's is
-  // "good" yet nested dissection has a third less fill and a third of the flops (measured on
-  // 100k vertices). Try both and keep the sparser factor, so tiny or odd meshes keep AMD.
+  // CHOLMOD's default tries METIS only when AMD's fill looks bad; on mesh Laplacians AMD's
+  // counts as good, yet nested dissection, which suits large planar-like graphs, gives less
+  // fill and fewer flops. Try both and keep the sparser factor, so tiny or odd meshes keep AMD.
   common_->nmethods = 2;
   common_->method[0].ordering = CHOLMOD_METIS;
   common_->method[1].ordering = CHOLMOD_AMD;

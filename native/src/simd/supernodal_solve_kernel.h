@@ -1,8 +1,8 @@
 #pragma once
 // The supernodal triangular solves of SupernodalCholesky, behind a plain-pointer interface so
 // that the same source is compiled twice: for the baseline x86-64 target (SSE2) and for
-// AVX2 + FMA, where Eigen's dense kernels run about twice as fast. SupernodalCholesky picks
-// one at run time. Private to the library.
+// AVX2 + FMA, where Eigen's dense kernels use wider vectors and fused multiply-adds.
+// SupernodalCholesky picks one at run time. Private to the library.
 #include <cstddef>
 
 namespace spheremesh {

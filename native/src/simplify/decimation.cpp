@@ -26,8 +26,8 @@ namespace {
 
 // Enrichment distances below this would overflow the grid's cell indices. Above it, the pairs
 // enrichment adds are bounded, per vertex and in all, which bounds its memory (about 100 bytes
-// a pair) and the decimation's time: bunny00 (37,706 vertices) has 37 pairs per vertex at 0.02
-// of the diagonal, 207 at 0.05.
+// a pair) and the decimation's time; the usual distances (a few hundredths of the diagonal)
+// add tens to a few hundred pairs per vertex on a scanned mesh, within the bound.
 constexpr double kSmallestEnrichment = 1e-6;
 constexpr size_t kMaxEnrichmentPairsPerVertex = 256;
 constexpr size_t kMaxEnrichmentPairs = size_t(1) << 24;
