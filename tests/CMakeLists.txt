@@ -140,6 +140,10 @@ if(SPHEREMESH_BUILD_PYTHON)
   endforeach()
 endif()
 
+# The engine's folders include only what docs/design.md ("Reading the engine") allows.
+add_test(NAME engine_layers
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_engine_layers.py ${PROJECT_SOURCE_DIR})
+
 # The command line's contract, run against the built binary.
 add_test(NAME cli_contract
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:spheremesh> ${PROJECT_SOURCE_DIR})

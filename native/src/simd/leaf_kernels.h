@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "simplify/sphere_fit_conditioning.h"
+#include "simd/sphere_fit_conditioning.h"
 
 namespace spheremesh {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "simplify/sphere_fit_conditioning.h"
+#include "simd/sphere_fit_conditioning.h"
 
 namespace spheremesh {
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
-// fit_sphere's conditioning tests (sphere_fit.cpp), shared with the refit's four-lane fits
-// (leaf_kernels.h), which must decide as it does. No Eigen here: the AVX2 kernels rename it.
+// fit_sphere's conditioning tests (simplify/sphere_fit.cpp), shared with the four-lane fits
+// (leaf_kernels.h), which must decide as it does. Kept beside the kernels so that simd/ needs
+// nothing from the folders that use it. No Eigen here: the AVX kernels rename it.
 
 namespace spheremesh {
 
