@@ -7,8 +7,8 @@
 #include <atomic>
 #include <new>
 
+#include "core/parallel_exceptions.h"
 #include "input_error_message.h"
-#include "parallel_exceptions.h"
 
 using namespace spheremesh;
 

@@ -1,10 +1,10 @@
-#include "spheremesh/sphere_fit.h"
+#include "simplify/sphere_fit.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "sphere_fit_conditioning.h"
+#include "simd/sphere_fit_conditioning.h"
 
 namespace spheremesh {
 namespace {

@@ -12,11 +12,13 @@
 #include <utility>
 #include <vector>
 
-#include "leaf_kernels.h"
+#include "simd/leaf_kernels.h"
+#include "simplify/pair_queue.h"
+#include "simplify/slot_lists.h"
+#include "simplify/sphere_fit.h"
 #include "spheremesh/errors.h"
-#include "spheremesh/option_limits.h"
 #include "spheremesh/mesh_adjacency.h"
-#include "spheremesh/sphere_fit.h"
+#include "spheremesh/option_limits.h"
 #include "spheremesh/vertex_quadrics.h"
 
 namespace spheremesh {
@@ -24,8 +26,8 @@ namespace {
 
 // Enrichment distances below this would overflow the grid's cell indices. Above it, the pairs
 // enrichment adds are bounded, per vertex and in all, which bounds its memory (about 100 bytes
-// a pair) and the decimation's time: bunny00 (37,706 vertices) has 37 pairs per vertex at 0.02
-// of the diagonal, 207 at 0.05.
+// a pair) and the decimation's time; the usual distances (a few hundredths of the diagonal)
+// add tens to a few hundred pairs per vertex on a scanned mesh, within the bound.
 constexpr double kSmallestEnrichment = 1e-6;
 constexpr size_t kMaxEnrichmentPairsPerVertex = 256;
 constexpr size_t kMaxEnrichmentPairs = size_t(1) << 24;
@@ -37,151 +39,6 @@ constexpr size_t kMaxEnrichmentPairs = size_t(1) << 24;
           << " in all), too many to decimate; use a smaller distance (typically 0.01 to 0.03)";
   throw InputError(message.str());
 }
-
-// The queue holds one entry per node that has a pair: its cheapest pair when the entry was set.
-// Costs of a node's other pairs are at least that, and pairs with a node made later are covered
-// by the new node's own entry. When a node is merged, every node whose entry names it is a
-// neighbour of the new node and is re-scored then, so every entry names two alive nodes and
-// their pair's exact cost (an alive pair's cost never changes): nothing in the queue is stale.
-//
-// Re-scoring is cheap: a pair's cost changes only when one of its nodes is merged away, so each
-// node remembers its few cheapest pairs (including those with nodes made since its scan) and
-// only rescans all its neighbours when none of the remembered ones is known to be its best.
-//
-// A 4-ary heap, indexed by node so that an entry is changed or removed in place; ties are broken
-// by node id, so that the order, and so the hierarchy, is deterministic.
-class PairQueue {
- public:
-  // Laid out so that its 16 bytes, read as one unsigned 128-bit integer, order entries by cost
-  // and then node: a cost >= 0 orders as its bits do, and the partner, below the node, never
-  // decides (a node has one entry).
-  struct Entry {
-    int partner, node;
-    double cost;
-  };
-
-  // At most one entry per alive node, so nodes / 2 + 1 entries. Entry 0 sits 16 bytes before
-  // a cache line, so that the four children of every entry share one line.
-  explicit PairQueue(int nodes) : position_(nodes, -1), storage_(nodes / 2 + 1 + 4) {
-    heap_ = storage_.data();
-    while (reinterpret_cast<std::uintptr_t>(heap_ + 1) % 64 != 0) ++heap_;
-  }
-  PairQueue(const PairQueue&) = delete;  // heap_ points into storage_
-  PairQueue& operator=(const PairQueue&) = delete;
-  bool empty() const { return size_ == 0; }
-  const Entry& top() const { return heap_[0]; }
-  // The entry that will be on top once the top's pair has been merged, if no entry made by the
-  // merge is cheaper (the top's partner's entry, usually the same pair, goes too), or null.
-  const Entry* next_after_top() const {
-    const int size = size_;
-    const int partner = heap_[0].partner;
-    int best = -1;
-    auto consider = [&](int i) {
-      if (i < size && heap_[i].node != partner && (best < 0 || before(heap_[i], heap_[best]))) best = i;
-    };
-    int second = -1;
-    for (int c = 1; c < std::min(5, size); ++c)
-      if (second < 0 || before(heap_[c], heap_[second])) second = c;
-    if (second < 0) return nullptr;
-    for (int c = 1; c < 5; ++c) consider(c);
-    if (heap_[second].node == partner)
-      for (int c = 4 * second + 1; c < 4 * second + 5; ++c) consider(c);
-    return best < 0 ? nullptr : &heap_[best];
-  }
-
-  void set(int node, double cost, int partner) {
-    const int i = position_[node] < 0 ? size_++ : position_[node];
-    restore(i, keyed(partner, node, cost));
-  }
-
-  // `to` takes over from's entry (same cost and partner), as if from's were erased and to's
-  // set: one sift instead of two. Only down: to's id, the tie-breaker, is the larger.
-  void hand_over(int from, int to) {
-    const int i = position_[from];
-    if (i < 0) return;
-    position_[from] = -1;
-    Entry entry = heap_[i];
-    entry.node = to;
-    sift_down(i, entry);
-  }
-
-  // Makes `entries` (one per node) the queue's contents in linear time (Floyd's construction).
-  // The pops come in the same order as after setting them one by one: no two entries tie.
-  void assign(const std::vector<Entry>& entries) {
-    for (int i = 0; i < size_; ++i) position_[heap_[i].node] = -1;
-    size_ = static_cast<int>(entries.size());
-    for (int i = 0; i < size_; ++i) place(i, keyed(entries[i].partner, entries[i].node, entries[i].cost));
-    for (int i = (size_ - 2) / 4; i >= 0 && size_ > 1; --i) {
-      const Entry entry = heap_[i];
-      sift_down(i, entry);
-    }
-  }
-
-  void erase(int node) {
-    const int i = position_[node];
-    if (i < 0) return;
-    position_[node] = -1;
-    const Entry last = heap_[--size_];
-    if (i != size_) restore(i, last);
-  }
-
- private:
-  using Key = unsigned __int128;
-  static_assert(sizeof(Entry) == sizeof(Key), "an entry is read as one key");
-  static Key key(const Entry& entry) {
-    Key key;
-    std::memcpy(&key, &entry, sizeof key);
-    return key;
-  }
-  static bool before(const Entry& a, const Entry& b) { return key(a) < key(b); }
-  // The entry as the heap keeps it: + 0.0, since -0.0 would order as the largest.
-  static Entry keyed(int partner, int node, double cost) { return {partner, node, cost + 0.0}; }
-  // Puts entry at i, then up or down to where the heap order wants it.
-  void restore(int i, const Entry& entry) {
-    if (i > 0 && before(entry, heap_[(i - 1) / 4])) sift_up(i, entry);
-    else sift_down(i, entry);
-  }
-  void place(int i, const Entry& entry) {
-    heap_[i] = entry;
-    position_[entry.node] = i;
-  }
-  void sift_up(int i, const Entry& entry) {
-    while (i > 0) {
-      const int parent = (i - 1) / 4;
-      if (!before(entry, heap_[parent])) break;
-      place(i, heap_[parent]);
-      i = parent;
-    }
-    place(i, entry);
-  }
-  void sift_down(int i, const Entry& entry) {
-    const int size = size_;
-    const Key entry_key = key(entry);
-    for (;;) {
-      const int first = 4 * i + 1;
-      if (first >= size) break;
-      int best = first;
-      Key best_key = key(heap_[first]);
-      const int end = std::min(first + 4, size);
-      for (int c = first + 1; c < end; ++c) {
-        const Key child = key(heap_[c]);
-        if (child < best_key) {
-          best_key = child;
-          best = c;
-        }
-      }
-      if (!(best_key < entry_key)) break;
-      place(i, heap_[best]);
-      i = best;
-    }
-    place(i, entry);
-  }
-
-  std::vector<int> position_;  // per node: its entry's index in heap_, or -1
-  std::vector<Entry> storage_;
-  Entry* heap_ = nullptr;  // in storage_
-  int size_ = 0;
-};
 
 // A node's cheapest known pairs, sorted by cost: filled by its scans and by the scans of nodes
 // made next to it later. Pairs with merged partners are purged. Pairs that did not fit cost at
@@ -210,87 +67,6 @@ void prefetch_object(const T& object) {
   const char* bytes = reinterpret_cast<const char*>(&object);
   for (size_t offset = 0; offset < sizeof(T); offset += 64) prefetch(bytes + offset);
 }
-
-// Lists of ints by slot, each in its own block of one shared pool, with the blocks' begin, size
-// and capacity in a flat array: no allocation per list, and a list's header is one load from its
-// slot. A list that outgrows its block moves to a new one at the pool's end (the old block is
-// left unused), so a pointer into the pool lasts only until the next append or replace.
-class SlotLists {
- public:
-  struct View {
-    const int* first;
-    const int* last;
-    const int* begin() const { return first; }
-    const int* end() const { return last; }
-    int size() const { return static_cast<int>(last - first); }
-  };
-
-  // Slot i's list is values[offsets[i], offsets[i + 1]), in a block with room for `slack` more.
-  void assign(const std::vector<int>& offsets, const std::vector<int>& values, int slack) {
-    const int slots = static_cast<int>(offsets.size()) - 1;
-    block_.resize(slots);
-    const size_t used = values.size() + size_t(slots) * slack;
-    pool_.clear();
-    pool_.reserve(used + values.size() / 2);
-    pool_.resize(used);
-    int begin = 0;
-    for (int i = 0; i < slots; ++i) {
-      const int size = offsets[i + 1] - offsets[i];
-      block_[i] = {begin, size, size + slack};
-      std::copy(values.begin() + offsets[i], values.begin() + offsets[i + 1], pool_.begin() + begin);
-      begin += size + slack;
-    }
-  }
-
-  View operator[](int slot) const {
-    const int* first = pool_.data() + block_[slot].begin;
-    return {first, first + block_[slot].size};
-  }
-  const void* header(int slot) const { return &block_[slot]; }
-
-  // Makes values[0, count) (not in the pool) slot's list.
-  void replace(int slot, const int* values, int count) {
-    Block& block = block_[slot];
-    if (count > block.capacity) move_to_new_block(block, count);
-    std::copy(values, values + count, pool_.begin() + block.begin);
-    block.size = count;
-  }
-
-  void clear(int slot) { block_[slot].size = 0; }
-
-  // Drops the entries for which `drop` holds, keeping the order, then appends `value`. Every
-  // entry is written and the count advanced by whether it stays: which go is unpredictable.
-  template <typename Drop>
-  void drop_and_append(int slot, Drop drop, int value) {
-    Block& block = block_[slot];
-    int* first = pool_.data() + block.begin;
-    int kept = 0;
-    for (int i = 0; i < block.size; ++i) {
-      const int entry = first[i];
-      first[kept] = entry;
-      kept += !drop(entry);
-    }
-    block.size = kept;
-    if (block.size == block.capacity) move_to_new_block(block, block.size + 1);
-    pool_[block.begin + block.size++] = value;
-  }
-
- private:
-  struct Block {
-    int begin, size, capacity;
-  };
-  void move_to_new_block(Block& block, int needed) {
-    const int begin = static_cast<int>(pool_.size());
-    const int capacity = needed + needed / 2;
-    pool_.resize(pool_.size() + capacity);
-    std::copy(pool_.begin() + block.begin, pool_.begin() + block.begin + block.size, pool_.begin() + begin);
-    block.begin = begin;
-    block.capacity = capacity;
-  }
-
-  std::vector<Block> block_;
-  std::vector<int> pool_;
-};
 
 // 1 when a triangle's corners are three distinct nodes' slots, else 0: an int, so that callers
 // can count and combine it without a branch.
@@ -412,12 +188,9 @@ class Decimator {
         continue;
       }
       const PairQueue::Entry top = queue_.top();
-      // The next collapse is nearly always the next entry's (99.5% on refined_elephant): its
-      // scattered data is asked for a level at a time while this one runs.
       const PairQueue::Entry* next_entry = queue_.next_after_top();
       const PairQueue::Entry next = next_entry ? *next_entry : top;
-      prefetch_pair(next.node, next.partner);
-      prefetch_neighbour_lists(top.node, top.partner);
+      look_ahead(Lookahead::kBeforeFit, top, next);
       const SphereFit fit = fit_pair(top.node, top.partner);
       if (!allow_flips && flips_a_triangle(top.node, top.partner, fit.sphere.head<3>())) {
         rejected_since_seed = true;
@@ -425,9 +198,9 @@ class Decimator {
         continue;
       }
       const int w = collapse(top.node, top.partner, fit, record);
-      prefetch_pair_lists(next.node, next.partner);
+      look_ahead(Lookahead::kAfterCollapse, top, next);
       scan_pairs(w, false, true);
-      prefetch_pair_neighbourhood(next.node, next.partner);
+      look_ahead(Lookahead::kAfterScan, top, next);
       const int done = leaf_count_ - alive_count_;
       if (progress && done % 1024 == 0 && !progress(std::min(1.0, double(done) / total_work))) {
         throw Cancelled();
@@ -642,6 +415,27 @@ class Decimator {
       return;
     }
     push_remembered_best(u);
+  }
+
+  // The collapse loop's one prefetch hook, called between the steps of a collapse. The next
+  // collapse is nearly always the next entry's (`next`): its scattered data is asked for a
+  // level at a time, each level's addresses read from what the level before asked for, so that
+  // every level's loads have a step of work to arrive in. Before the fit, the current pair's
+  // neighbours' lists are asked for too (the merge renames entries in them).
+  enum class Lookahead { kBeforeFit, kAfterCollapse, kAfterScan };
+  void look_ahead(Lookahead step, const PairQueue::Entry& top, const PairQueue::Entry& next) const {
+    switch (step) {
+      case Lookahead::kBeforeFit:
+        prefetch_pair(next.node, next.partner);
+        prefetch_neighbour_lists(top.node, top.partner);
+        break;
+      case Lookahead::kAfterCollapse:
+        prefetch_pair_lists(next.node, next.partner);
+        break;
+      case Lookahead::kAfterScan:
+        prefetch_pair_neighbourhood(next.node, next.partner);
+        break;
+    }
   }
 
   // What scoring, testing and collapsing u and v reads first: each a load away from the slots.
