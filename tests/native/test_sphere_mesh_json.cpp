@@ -54,3 +54,16 @@ TEST(SphereMeshJson, RefusesEntriesThatAreNotSphereIndices) {
             "spheres[1][3]: null is not a number");
   EXPECT_EQ(refusal(R"({"format": "spheremesh", "version": 1})"), "missing \"spheres\"");
 }
+
+// Found by the sphere_mesh_json fuzzer (its input kept in the corpus): a "version" or "format" of
+// another JSON type escaped as nlohmann's own type_error, which no caller expects, instead of
+// an InputError saying what is wrong.
+TEST(SphereMeshJson, RefusesAFormatOrVersionOfAnotherType) {
+  EXPECT_EQ(refusal(R"({"format": "spheremesh", "version": [[0,0,0,-1]]})"),
+            "unsupported sphere-mesh version [[0,0,0,-1]] (expected 1)");
+  EXPECT_EQ(refusal(R"({"format": "spheremesh", "version": "1", "spheres": []})"),
+            "unsupported sphere-mesh version \"1\" (expected 1)");
+  EXPECT_EQ(refusal(R"({"format": ["spheremesh"], "version": 1})"),
+            "not a sphere-mesh file (expected \"format\": \"spheremesh\")");
+  EXPECT_EQ(refusal(R"({"version": 1})"), "not a sphere-mesh file (expected \"format\": \"spheremesh\")");
+}

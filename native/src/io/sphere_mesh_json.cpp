@@ -95,10 +95,18 @@ Matrix sphere_indices_of(const nlohmann::json& document, const char* key, Eigen:
 SphereMesh sphere_mesh_from_json(const std::string& text) {
   const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
   if (document.is_discarded()) throw InputError("not valid JSON");
-  if (!document.is_object() || document.value("format", "") != "spheremesh") {
+  // json::value() throws its own type_error on a member of another type: each is looked at first.
+  const auto member = [&](const char* key) {
+    const auto found = document.find(key);
+    return found == document.end() ? nlohmann::json() : *found;
+  };
+  if (!document.is_object() || member("format") != "spheremesh") {
     throw InputError("not a sphere-mesh file (expected \"format\": \"spheremesh\")");
   }
-  if (document.value("version", 0) != 1) throw InputError("unsupported sphere-mesh version");
+  const nlohmann::json version = member("version");
+  if (!version.is_number_integer() || version != 1) {
+    throw InputError("unsupported sphere-mesh version " + version.dump() + " (expected 1)");
+  }
   SphereMesh sm;
   sm.spheres = spheres_of(document);
   sm.edges = sphere_indices_of<Edges>(document, "edges", sm.spheres.rows());
