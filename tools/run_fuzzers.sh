@@ -33,7 +33,7 @@ for target in "${targets[@]}"; do
   corpus=$(grep -oE 'corp: [0-9]+/[0-9]+[a-zA-Z]*' <<<"$done_line" | cut -d' ' -f2 || true)
   summary+=("$(printf '%-18s %-6s %12s %8s %7s %7s %12s' "$target" "$result" \
     "$(grep -oE 'number_of_executed_units: [0-9]+' "$log" | grep -oE '[0-9]+' || echo '?')" \
-    "$(grep -oE 'average_exec_per_sec: [0-9]+' "$log" | grep -oE '[0-9]+' || echo '?')" \
+    "$(grep -oE 'average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+' || echo '?')" \
     "$(field cov)" "$(field ft)" "${corpus:-?}")")
   [ "$result" = ok ] || { echo "run_fuzzers: $target failed; the end of its log:"; tail -40 "$log"; }
 done
