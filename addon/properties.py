@@ -76,8 +76,10 @@ class SphereMeshSettings(bpy.types.PropertyGroup):
                               default=0.0, soft_min=0.0, soft_max=1.0, precision=3)
     fit_to_mesh: BoolProperty(name="Fit to Mesh",
                               description="Move each level's spheres to fit the mesh more closely, as "
-                                          "the command line does by default, peak rounds included",
-                              default=True, update=_update_fit_to_mesh)
+                                          "the command line does by default but without its peak "
+                                          "rounds (about half a second more per level on a "
+                                          "40,000-vertex mesh)",
+                              default=False, update=_update_fit_to_mesh)
     max_influences: IntProperty(name="Max Influences",
                                 description="Control primitives per vertex in the rig's weights",
                                 default=4, soft_min=1, soft_max=16)

@@ -111,8 +111,10 @@ def level(session, sphere_count, fitted):
     as much as a rig's weights)."""
     key = (sphere_count, fitted)
     if session.last_level is None or session.last_level[0] != key:
-        steps = _spheremesh.LAST_FIT_STEPS if fitted else 0  # as `spheremesh approximate`, peak rounds included
-        session.last_level = (key, session.hierarchy.level(sphere_count, refine=steps))
+        steps = _spheremesh.LAST_FIT_STEPS if fitted else 0  # as `spheremesh approximate`
+        # Without the peak rounds, which lower the Hausdorff distance for seconds more per level
+        # on bunny00 (docs/performance.md): too slow for a level switch until they are cheaper.
+        session.last_level = (key, session.hierarchy.level(sphere_count, refine=steps, peak_weight=0.0))
     return session.last_level[1]
 
 

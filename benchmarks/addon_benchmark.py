@@ -3,7 +3,7 @@
     BLENDER_USER_SCRIPTS=$PWD/build/blender blender -b --factory-startup --addons sphere_meshes \
         --python benchmarks/addon_benchmark.py -- [--mesh bunny00.off --spheres 50 --level 80]
 
-With the add-on's defaults (Fit to Mesh on, peak rounds included). Without --mesh, two cases:
+With the add-on's defaults (Fit to Mesh off; --fit turns it on). Without --mesh, two cases:
 bunny00.off (37,706 vertices) at 50 spheres, goals approximate + build_rig under 2 s and a level
 switch (refit + display + rig at the new level) under 0.5 s; and a real scan, the Stanford dragon
 "res2" (Stanford 3D Scanning Repository; 100,250 vertices, holes and several parts) at 100
@@ -55,7 +55,7 @@ def load(path):
     return blender_scene.load_mesh(path)
 
 
-def run_case(mesh_name, spheres, level, goals):
+def run_case(mesh_name, spheres, level, goals, fit):
     path = pathlib.Path(mesh_name)
     path = path if path.exists() else blender_scene.MESH_CACHE / mesh_name
     if not path.exists():
@@ -63,8 +63,9 @@ def run_case(mesh_name, spheres, level, goals):
         return
     blender_scene.empty_scene()
     mesh = load(path)
+    mesh.sphere_meshes.fit_to_mesh = fit
     print(f"addon_benchmark: {path.name}, {len(mesh.data.vertices):,} vertices, "
-          f"{len(mesh.data.polygons):,} faces, {spheres} spheres")
+          f"{len(mesh.data.polygons):,} faces, {spheres} spheres, Fit to Mesh {'on' if fit else 'off'}")
     ops = bpy.ops.sphere_meshes
     approximate = timed("approximate", ops.approximate, spheres=spheres)
     rig = timed("build_rig (first: factors solver)", ops.build_rig)
@@ -82,13 +83,14 @@ def main():
     parser.add_argument("--mesh", help="file in the mesh cache, or a path (.off, or an ASCII .ply)")
     parser.add_argument("--spheres", type=int, default=50)
     parser.add_argument("--level", type=int, default=80, help="level to switch to")
+    parser.add_argument("--fit", action="store_true", help="turn Fit to Mesh on")
     arguments = parser.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
     blender_scene.require_addon()
     if arguments.mesh:
-        run_case(arguments.mesh, arguments.spheres, arguments.level, (None, None))
+        run_case(arguments.mesh, arguments.spheres, arguments.level, (None, None), arguments.fit)
         return
-    run_case("bunny00.off", 50, 80, (2, 0.5))
-    run_case("dragon_vrip_res2.ply", 100, 150, (None, None))
+    run_case("bunny00.off", 50, 80, (2, 0.5), arguments.fit)
+    run_case("dragon_vrip_res2.ply", 100, 150, (None, None), arguments.fit)
 
 
 main()

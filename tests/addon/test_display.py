@@ -56,12 +56,10 @@ def shown_sphere_vertices():
     return np.array([v.co for v in part.data.vertices])
 
 
-assert settings.fit_to_mesh, "Fit to Mesh is on by default"
-fitted = shown_sphere_vertices()
-settings.fit_to_mesh = False
+assert not settings.fit_to_mesh, "Fit to Mesh is off by default"
 plain = shown_sphere_vertices()
 settings.fit_to_mesh = True
-assert np.array_equal(shown_sphere_vertices(), fitted)
+fitted = shown_sphere_vertices()
 assert settings.current_level == 40 and fitted.shape == plain.shape
 assert np.abs(fitted - plain).max() > 1e-4 * slack
 settings.fit_to_mesh = False
