@@ -19,11 +19,12 @@ status=0
 ctest --test-dir build --output-on-failure -j2 --timeout 900 || status=$?
 # The sanitizer build (ASan + UBSan, about 17 times slower): the C++ unit tests but those that
 # take seconds even in the Release build (the measure's and the last fit's, frame invariance on
-# the elephant: hours here; the hierarchy_mesh fuzzer runs the last fit instead) and the golden
-# ones (Clang may round otherwise than GCC, whose bits they pin).
+# the elephant: hours here; the hierarchy_mesh fuzzer runs the last fit instead), and those that
+# pin GCC's bits (the golden outputs; a cell quadric against the test's own sum of planes, which
+# Clang rounds otherwise).
 bash tools/sanitizer_build.sh spheremesh_unit_tests fuzzers
 OMP_WAIT_POLICY=passive build-sanitize/tests/spheremesh_unit_tests --gtest_brief=1 \
-  --gtest_filter='-GoldenOutputs.*:ApproximationError.*:LevelRefinement.*:*FrameInvariance*:BoundaryMesh.MarksTheInsideOfAHollowShellAsAnEnclosedVoid:BoundaryMesh.HausdorffToExactSurfaceWithinOneCell' \
+  --gtest_filter='-GoldenOutputs.*:LeafKernels.CellQuadricIsTheWeightedSumOfItsPlanes:ApproximationError.*:LevelRefinement.*:*FrameInvariance*:BoundaryMesh.MarksTheInsideOfAHollowShellAsAnEnclosedVoid:BoundaryMesh.HausdorffToExactSurfaceWithinOneCell' \
   || status=$?
 bash tools/run_fuzzers.sh 30 || status=$?
 echo "Blenders that ran the add-on suite (runs per Blender, Python and NumPy):"
