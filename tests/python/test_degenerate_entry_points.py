@@ -14,14 +14,7 @@ import numpy as np
 
 sys.path.insert(0, sys.argv[1])
 import _spheremesh  # noqa: E402
-
-
-def value_error(call):
-    try:
-        call()
-    except ValueError as error:
-        return str(error)
-    raise AssertionError("no ValueError")
+from expected_errors import value_error  # noqa: E402
 
 
 def grid(n):

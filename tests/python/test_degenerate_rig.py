@@ -9,6 +9,7 @@ import numpy as np
 
 sys.path.insert(0, sys.argv[1])
 import _spheremesh  # noqa: E402
+from expected_errors import value_error  # noqa: E402
 
 
 def rig(vertices, triangles):
@@ -51,14 +52,6 @@ solver = _spheremesh.SkinningSolver(triangle, np.array([[0, 1, 2]], dtype=np.int
 primitives, weights = solver.weights(np.array([[0.3, 0.3, 0, 0.1]]), np.zeros((0, 2), np.int32),
                                      np.zeros((0, 3), np.int32), np.zeros(4, np.int32), triangle)
 assert (primitives[:, 0] == 0).all() and (weights[:, 0] == 1.0).all(), (primitives, weights)
-
-
-def value_error(call):
-    try:
-        call()
-    except ValueError as error:
-        return str(error)
-    raise AssertionError("no ValueError")
 
 
 # Every index primitive_transforms receives is checked before it is read.
