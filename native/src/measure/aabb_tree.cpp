@@ -81,6 +81,29 @@ AabbTree build_aabb_tree(const BoxCorners& box_min, const BoxCorners& box_max) {
   return tree;
 }
 
+void primitives_near_box(const AabbTree& tree, const BoxCorners& box_min, const BoxCorners& box_max,
+                         const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double reach, std::vector<int>& near) {
+  if (tree.empty()) return;
+  const auto within_reach = [&](const Eigen::Vector3d& other_lo, const Eigen::Vector3d& other_hi) {
+    return (other_lo - hi).cwiseMax(lo - other_hi).cwiseMax(0.0).squaredNorm() <= reach * reach;
+  };
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    if (!within_reach(tree.node_min[node], tree.node_max[node])) continue;
+    if (tree.node_count[node] == 0) {
+      stack.push_back(tree.node_first[node] + 1);
+      stack.push_back(tree.node_first[node]);
+      continue;
+    }
+    for (int k = tree.node_first[node]; k < tree.node_first[node] + tree.node_count[node]; ++k) {
+      const int primitive = tree.primitive_order[k];
+      if (within_reach(box_min.row(primitive).transpose(), box_max.row(primitive).transpose())) near.push_back(primitive);
+    }
+  }
+}
+
 double signed_distance_to_box(const Eigen::Vector3d& point, const Eigen::Vector3d& box_min,
                               const Eigen::Vector3d& box_max) {
   // Per axis: positive beyond a face, negative inside (minus the distance to the nearer face).

@@ -32,6 +32,11 @@ AabbTree build_aabb_tree(const BoxCorners& box_min, const BoxCorners& box_max);
 double signed_distance_to_box(const Eigen::Vector3d& point, const Eigen::Vector3d& box_min,
                               const Eigen::Vector3d& box_max);
 
+/// Appends to `near` the primitives whose box (box_min/box_max as given to build_aabb_tree) lies
+/// within `reach` of the box [lo, hi], in the tree's order.
+void primitives_near_box(const AabbTree& tree, const BoxCorners& box_min, const BoxCorners& box_max,
+                         const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double reach, std::vector<int>& near);
+
 /// The primitive i minimising `distance(i)` (a callable double(int)), visiting only nodes whose
 /// box could hold something closer than the best so far. `distance` must never be below the
 /// signed distance from `point` to the primitive's box (true of any exact distance, signed or

@@ -70,6 +70,9 @@ class TetrahedraMesher {
         }
   }
 
+  // The primitives the next cells' crossings are searched among (see mesh_narrow_band).
+  void use(const std::vector<int>& near) { near_ = &near; }
+
   // Where the next cells' triangles go (one block's surface at a time).
   void start_block(BlockSurface& surface) {
     surface_ = &surface;
@@ -148,7 +151,7 @@ class TetrahedraMesher {
     int last_side = 0;
     for (int iteration = 0; iteration < 8; ++iteration) {
       x = a + (value_a / (value_a - value_b)) * (b - a);
-      const double value = distance_.signed_distance(x);
+      const double value = distance_.signed_distance_among(x, *near_);
       if (std::abs(value) <= tolerance) break;
       if ((value < 0.0) == (value_a < 0.0)) {
         a = x, value_a = value;
@@ -165,6 +168,7 @@ class TetrahedraMesher {
 
   const SphereMeshDistance& distance_;
   const Grid& grid_;
+  const std::vector<int>* near_ = nullptr;
   BlockSurface* surface_ = nullptr;
   std::unordered_map<long long, int> vertex_of_edge_;  // of the current block
 };
@@ -181,9 +185,12 @@ class BlockValues {
                    std::numeric_limits<double>::quiet_NaN());
   }
 
+  // The primitives the next values are evaluated among (see mesh_narrow_band).
+  void use(const std::vector<int>& near) { near_ = &near; }
+
   double operator()(int i, int j, int k) {
     double& value = values_[((i - start_[0]) * (size_[1] + 1) + (j - start_[1])) * (size_[2] + 1) + (k - start_[2])];
-    if (std::isnan(value)) value = distance_.signed_distance(grid_.point(i, j, k));
+    if (std::isnan(value)) value = distance_.signed_distance_among(grid_.point(i, j, k), *near_);
     return value;
   }
 
@@ -191,6 +198,7 @@ class BlockValues {
   const SphereMeshDistance& distance_;
   const Grid& grid_;
   std::array<int, 3> start_{}, size_{};
+  const std::vector<int>* near_ = nullptr;
   std::vector<double> values_;
 };
 
@@ -203,6 +211,15 @@ void mesh_narrow_band(const SphereMeshDistance& distance, const Grid& grid, cons
   const double centre_distance = distance.signed_distance(grid.point(start[0], start[1], start[2]) + half, reach);
   if (centre_distance >= reach || centre_distance < -reach) return;
   if (size[0] <= kLeafCells && size[1] <= kLeafCells && size[2] <= kLeafCells) {
+    // What the meshing reads is exact among the primitives within two cells of the leaf: the
+    // corners' signs, and the values on cut edges, which are no longer than a cube's diagonal
+    // (√3 cells) and end inside the union. A corner's value beyond that reach, which only its
+    // sign matters for, may differ from the whole search's, but not its sign.
+    const std::vector<int> near = distance.primitives_near(
+        grid.point(start[0], start[1], start[2]), grid.point(start[0] + size[0], start[1] + size[1], start[2] + size[2]),
+        2.0 * grid.cell);
+    values.use(near);
+    mesher.use(near);
     mesher.mesh_cells(start, size, values);
     return;
   }
@@ -275,13 +292,19 @@ void fill_clearance(const SphereMeshDistance& distance, const Grid& grid, const 
       leaf ? 0.0 : distance.signed_distance(grid.point(start[0], start[1], start[2]) + half, reach + grid.cell);
   const bool outside = centre_distance >= reach + grid.cell, inside = centre_distance < -reach;
   if (leaf || outside || inside) {
+    // min(signed distance, cell) is exact among the primitives within a cell of the leaf's points.
+    const std::vector<int> near =
+        leaf ? distance.primitives_near(grid.point(start[0], start[1], start[2]),
+                                        grid.point(start[0] + size[0] - 1, start[1] + size[1] - 1, start[2] + size[2] - 1),
+                                        grid.cell)
+             : std::vector<int>{};
     for (int i = start[0]; i < start[0] + size[0]; ++i)
       for (int j = start[1]; j < start[1] + size[1]; ++j)
         for (int k = start[2]; k < start[2] + size[2]; ++k) {
           clearance[grid.point_index(i, j, k)] = static_cast<float>(
               outside  ? grid.cell
               : inside ? -grid.cell
-                       : distance.signed_distance(grid.point(i, j, k), grid.cell));
+                       : distance.signed_distance_among(grid.point(i, j, k), near, grid.cell));
         }
     return;
   }

@@ -2,6 +2,7 @@
 #include "measure/sphere_mesh_distance.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -21,6 +22,72 @@ PrimitiveDistance from_core(const Eigen::Vector3d& point, const Eigen::Vector3d&
 
 const PrimitiveDistance& nearer(const PrimitiveDistance& a, const PrimitiveDistance& b) {
   return b.signed_distance < a.signed_distance ? b : a;
+}
+
+// An interpolated sphere.
+struct Core {
+  Eigen::Vector3d centre;
+  double radius;
+};
+
+// The cone's interpolated sphere nearest to `point` (the hull sphere when one holds the other).
+Core round_cone_core(const Eigen::Vector3d& point, const RoundCone& cone) {
+  if (cone.is_sphere) return {cone.hull_sphere.head<3>(), cone.hull_sphere[3]};
+  // In the plane of the axis and the point: along-axis coordinate a, radial distance b. The
+  // nearest interpolated sphere satisfies (a - λL) / |p - c(λ)| = sin, i.e. a - λL = b tan.
+  const Eigen::Vector3d relative = point - cone.base;
+  const double along = relative.dot(cone.unit_axis);
+  const double radial = (relative - along * cone.unit_axis).norm();
+  const double lambda = std::clamp((along - radial * cone.tangent) / cone.length, 0.0, 1.0);
+  return {cone.base + lambda * cone.axis, cone.base_radius + lambda * cone.radius_change};
+}
+
+// Where the slab's nearest interpolated sphere to `point` lies: on its face (`core`, with the
+// face normal on the point's side), or on one of the edges flagged in `edge` (the minimum of a
+// convex function over the triangle lies on an edge whose side the plane's minimiser is beyond).
+struct SlabCore {
+  bool on_face = false;
+  Core core;
+  Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();
+  std::array<bool, 3> edge{};  // edge k: slab.edge_cone[k]
+};
+
+SlabCore slab_core(const Eigen::Vector3d& point, const Slab& slab) {
+  SlabCore result;
+  if (!slab.has_faces) {  // the minimum over the triangle lies on its boundary
+    result.edge = {true, true, true};
+    return result;
+  }
+  const double height = slab.normal.dot(point - slab.base);
+  const double out_of_plane = std::copysign(slab.out_of_plane, height);
+  result.face_normal = slab.in_plane_normal + out_of_plane * slab.normal;
+  // Walk from the point against the face normal down to the centres' plane.
+  const Eigen::Vector3d core = point - (height / out_of_plane) * result.face_normal;
+  const Eigen::Vector3d w = core - slab.base;
+  const double w1 = w.dot(slab.edge1), w2 = w.dot(slab.edge2);
+  const double b1 = (slab.g22 * w1 - slab.g12 * w2) * slab.inverse_det;
+  const double b2 = (slab.g11 * w2 - slab.g12 * w1) * slab.inverse_det;
+  const double b0 = 1.0 - b1 - b2;
+  result.on_face = b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0;
+  result.core = {core, slab.base_radius + b1 * slab.radius_change1 + b2 * slab.radius_change2};
+  result.edge = {b0 < 0.0, b1 < 0.0, b2 < 0.0};
+  return result;
+}
+
+// Only the signed distance (no closest point): what the tree's search compares, the same bits
+// as the full forms' signed_distance.
+double round_cone_signed_distance(const Eigen::Vector3d& point, const RoundCone& cone) {
+  const Core core = round_cone_core(point, cone);
+  return (point - core.centre).norm() - core.radius;
+}
+
+double slab_signed_distance(const Eigen::Vector3d& point, const Slab& slab) {
+  const SlabCore where = slab_core(point, slab);
+  if (where.on_face) return (point - where.core.centre).norm() - where.core.radius;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+    if (where.edge[k]) best = std::min(best, round_cone_signed_distance(point, slab.edge_cone[k]));
+  return best;
 }
 
 }  // namespace
@@ -51,15 +118,8 @@ RoundCone round_cone(const Eigen::Vector4d& sphere0, const Eigen::Vector4d& sphe
 }
 
 PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const RoundCone& cone) {
-  if (cone.is_sphere) return distance_to_sphere(point, cone.hull_sphere);
-  // In the plane of the axis and the point: along-axis coordinate a, radial distance b. The
-  // nearest interpolated sphere satisfies (a - λL) / |p - c(λ)| = sin, i.e. a - λL = b tan.
-  const Eigen::Vector3d relative = point - cone.base;
-  const double along = relative.dot(cone.unit_axis);
-  const double radial = (relative - along * cone.unit_axis).norm();
-  const double lambda = std::clamp((along - radial * cone.tangent) / cone.length, 0.0, 1.0);
-  return from_core(point, cone.base + lambda * cone.axis, cone.base_radius + lambda * cone.radius_change,
-                   cone.fallback_direction);
+  const Core core = round_cone_core(point, cone);
+  return from_core(point, core.centre, core.radius, cone.is_sphere ? Eigen::Vector3d::UnitX() : cone.fallback_direction);
 }
 
 PrimitiveDistance distance_to_round_cone(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
@@ -102,32 +162,12 @@ Slab slab(const Eigen::Vector4d& sphere0, const Eigen::Vector4d& sphere1, const 
 }
 
 PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Slab& slab) {
-  if (slab.has_faces) {
-    const double height = slab.normal.dot(point - slab.base);
-    const double out_of_plane = std::copysign(slab.out_of_plane, height);
-    const Eigen::Vector3d face_normal = slab.in_plane_normal + out_of_plane * slab.normal;
-    // Walk from the point against the face normal down to the centres' plane.
-    const Eigen::Vector3d core = point - (height / out_of_plane) * face_normal;
-    const Eigen::Vector3d w = core - slab.base;
-    const double w1 = w.dot(slab.edge1), w2 = w.dot(slab.edge2);
-    const double b1 = (slab.g22 * w1 - slab.g12 * w2) * slab.inverse_det;
-    const double b2 = (slab.g11 * w2 - slab.g12 * w1) * slab.inverse_det;
-    const double b0 = 1.0 - b1 - b2;
-    if (b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0) {
-      return from_core(point, core, slab.base_radius + b1 * slab.radius_change1 + b2 * slab.radius_change2,
-                       face_normal);
-    }
-    // `core` minimises the (convex) function over the whole plane, so the minimum over the
-    // triangle lies on an edge whose side `core` is beyond: one with a negative coordinate.
-    PrimitiveDistance best{std::numeric_limits<double>::infinity(), point, point, 0.0};
-    if (b0 < 0.0) best = nearer(best, distance_to_round_cone(point, slab.edge_cone[0]));
-    if (b1 < 0.0) best = nearer(best, distance_to_round_cone(point, slab.edge_cone[1]));
-    if (b2 < 0.0) best = nearer(best, distance_to_round_cone(point, slab.edge_cone[2]));
-    return best;
-  }
-  // No face plane: the minimum over the triangle lies on its boundary (the function is convex).
-  return nearer(nearer(distance_to_round_cone(point, slab.edge_cone[2]), distance_to_round_cone(point, slab.edge_cone[0])),
-                distance_to_round_cone(point, slab.edge_cone[1]));
+  const SlabCore where = slab_core(point, slab);
+  if (where.on_face) return from_core(point, where.core.centre, where.core.radius, where.face_normal);
+  PrimitiveDistance best{std::numeric_limits<double>::infinity(), point, point, 0.0};
+  for (int k = 0; k < 3; ++k)
+    if (where.edge[k]) best = nearer(best, distance_to_round_cone(point, slab.edge_cone[k]));
+  return best;
 }
 
 PrimitiveDistance distance_to_slab(const Eigen::Vector3d& point, const Eigen::Vector4d& sphere0,
@@ -182,7 +222,10 @@ SphereMeshDistance::SphereMeshDistance(const SphereMesh& sphere_mesh) : sphere_m
 
   // A primitive's box: the union of its spheres' boxes (the hull lies inside it).
   const int count = static_cast<int>(primitives_.size());
-  BoxCorners box_min(count, 3), box_max(count, 3);
+  BoxCorners& box_min = box_min_;
+  BoxCorners& box_max = box_max_;
+  box_min.resize(count, 3);
+  box_max.resize(count, 3);
   bounds_min_.setConstant(std::numeric_limits<double>::infinity());
   bounds_max_ = -bounds_min_;
   for (int p = 0; p < count; ++p) {
@@ -217,6 +260,13 @@ PrimitiveDistance SphereMeshDistance::primitive_distance(int p, const Eigen::Vec
   return distance_to_sphere(point, sphere_mesh_.spheres.row(primitives_[p].index).transpose());
 }
 
+double SphereMeshDistance::primitive_signed_distance(int p, const Eigen::Vector3d& point) const {
+  if (p >= slab_start_) return slab_signed_distance(point, slabs_[p - slab_start_]);
+  if (p >= cone_start_) return round_cone_signed_distance(point, cones_[p - cone_start_]);
+  const auto sphere = sphere_mesh_.spheres.row(primitives_[p].index);
+  return (point - sphere.head<3>().transpose()).norm() - sphere[3];
+}
+
 SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point) const { return closest(point, -1); }
 
 SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point, int hint) const {
@@ -225,7 +275,7 @@ SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point, int 
   double best = 0.0;
   int nearest = closest_primitive(
       tree_, point,
-      [&](int p) { return primitive_distance(p, point).signed_distance; },
+      [&](int p) { return primitive_signed_distance(p, point); },
       best, hinted ? at_hint.signed_distance : std::numeric_limits<double>::infinity());
   if (nearest < 0 && hinted) nearest = hint;
   if (nearest < 0) {
@@ -236,11 +286,28 @@ SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point, int 
           nearest};
 }
 
+std::vector<int> SphereMeshDistance::primitives_near(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                                    double reach) const {
+  std::vector<int> near;
+  primitives_near_box(tree_, box_min_, box_max_, lo, hi, reach, near);
+  return near;
+}
+
+double SphereMeshDistance::signed_distance_among(const Eigen::Vector3d& point, const std::vector<int>& near,
+                                                 double upper_bound) const {
+  double best = upper_bound;
+  for (int p : near) {
+    if (signed_distance_to_box(point, box_min_.row(p).transpose(), box_max_.row(p).transpose()) >= best) continue;
+    best = std::min(best, primitive_signed_distance(p, point));
+  }
+  return best;
+}
+
 double SphereMeshDistance::signed_distance(const Eigen::Vector3d& point, double upper_bound) const {
   double best = 0.0;
   closest_primitive(
       tree_, point,
-      [&](int p) { return primitive_distance(p, point).signed_distance; },
+      [&](int p) { return primitive_signed_distance(p, point); },
       best, upper_bound);
   return best;
 }

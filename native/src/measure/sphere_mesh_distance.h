@@ -110,6 +110,16 @@ class SphereMeshDistance {
   double signed_distance(const Eigen::Vector3d& point,
                          double upper_bound = std::numeric_limits<double>::infinity()) const;
 
+  /// The primitives that can be nearest to a point of the box [lo, hi] whose signed distance is
+  /// at most `reach`: those whose box lies within `reach` of it, which include every primitive
+  /// holding such a point. Many queries in a small box then skip the tree (boundary_mesh's cells).
+  std::vector<int> primitives_near(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double reach) const;
+  /// min(signed distance over the primitives `near`, upper_bound) for a point of the box they were
+  /// gathered for: the same as signed_distance(point, upper_bound) wherever the signed distance
+  /// is at most their reach; beyond it, a value beyond it too.
+  double signed_distance_among(const Eigen::Vector3d& point, const std::vector<int>& near,
+                               double upper_bound = std::numeric_limits<double>::infinity()) const;
+
   const SphereMesh& sphere_mesh() const { return sphere_mesh_; }
   /// The primitives of the union, in the tree's numbering.
   const std::vector<SphereMeshPrimitive>& primitives() const { return primitives_; }
@@ -121,12 +131,14 @@ class SphereMeshDistance {
   // Primitive p in the tree's numbering: a lone sphere, cones_[p - cone_start_] or
   // slabs_[p - slab_start_], with their constants precomputed.
   PrimitiveDistance primitive_distance(int p, const Eigen::Vector3d& point) const;
+  double primitive_signed_distance(int p, const Eigen::Vector3d& point) const;  // the same, cheaper
 
   SphereMesh sphere_mesh_;
   std::vector<SphereMeshPrimitive> primitives_;
   std::vector<RoundCone> cones_;
   std::vector<Slab> slabs_;
   int cone_start_ = 0, slab_start_ = 0;
+  BoxCorners box_min_, box_max_;  // per primitive: the box of its spheres
   AabbTree tree_;
   Eigen::Vector3d bounds_min_, bounds_max_;
 };
