@@ -11,7 +11,7 @@ set(SPHEREMESH_ENGINE_SOURCES
     simplify/directional_width.cpp simplify/sphere_fit.cpp simplify/sphere_quadric.cpp
     simplify/vertex_quadrics.cpp
     fit/level_refinement.cpp
-    measure/aabb_tree.cpp measure/approximation_error.cpp measure/boundary_mesh.cpp
+    measure/aabb_tree.cpp measure/approximation_error.cpp measure/boundary_mesh.cpp measure/measured_union.cpp
     measure/sphere_mesh_distance.cpp measure/surface_sampling.cpp measure/triangle_mesh_distance.cpp
     rig/deformation.cpp rig/hierarchy_refit.cpp rig/skinning_weights.cpp rig/supernodal_cholesky.cpp
     simd/cpu_features.cpp simd/leaf_kernels_avx2.cpp simd/leaf_kernels_avx512.cpp

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/parallel_exceptions.h"
+#include "measure/measured_union.h"
 #include "measure/sphere_mesh_distance.h"
 #include "measure/surface_sampling.h"
 #include "measure/triangle_mesh_distance.h"
@@ -184,49 +185,18 @@ ApproximationError measure_error(const TriangleMesh& input, const SphereMesh& ap
   check_sampled_surface(input, "the input", sampling);
   const SphereMeshDistance to_union(approximation);
   if (to_union.primitives().empty()) throw InputError("the sphere-mesh has no sphere");
-  const BoundaryMesh boundary = boundary_mesh(to_union, sampling.boundary_resolution, /*mark_enclosed_voids=*/true);
-  check_sampled_surface(boundary.mesh, "the sphere-mesh (all radii 0?)", sampling);
-  // The approximation is the union with its enclosed voids filled: its surface is the outer
-  // boundary. A void's walls (a hollow shell's inside) are seen from nowhere outside.
-  const TriangleMesh outer = boundary_part(boundary, false), voids = boundary_part(boundary, true);
-  const bool has_voids = voids.triangles.rows() > 0;
-  const TriangleMeshDistance to_input(input), to_boundary(boundary.mesh), to_outer(outer);
-  // Moves a point of the boundary mesh's chords onto the exact surface: the nearest
-  // primitive's surface point, unless another primitive covers it (at a crease: then as is).
-  const double on_surface = 1e-9 * boundary.cell_size;
-  auto onto_exact_surface = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    const Eigen::Vector3d projected = to_union.closest(p).closest_point;
-    return std::abs(to_union.signed_distance(projected)) <= on_surface ? projected : p;
-  };
-  const OneSided forward = measure_one_side(input, sampling.samples, true, [&](const Eigen::Vector3d& p) {
-    const double signed_distance = to_union.signed_distance(p);
-    // Outside the union, unless in a void (its nearest boundary is a void's wall): exact.
-    if (signed_distance >= 0.0 && (!has_voids || !boundary.on_enclosed_void[to_boundary.closest(p).triangle]))
-      return signed_distance;
-    if (signed_distance > 0.0) {
-      // Walls of no thickness (slabs of radius-0 spheres) are outer boundary that the boundary
-      // mesh cannot hold: exact again if the point is in the exterior after all, or if the
-      // exterior lies just beyond its nearest point of the union (then that point, at the
-      // signed distance, is on the outer boundary, which is no nearer than the union).
-      if (reaches_exterior(boundary, to_union, p)) return signed_distance;
-      const Eigen::Vector3d nearest = to_union.closest(p).closest_point;
-      const Eigen::Vector3d beyond = nearest + (1e-5 * boundary.cell_size / signed_distance) * (nearest - p);
-      if (reaches_exterior(boundary, to_union, beyond)) return signed_distance;
-    }
-    // Inside the union or a void, |signed distance| is only a lower bound of the distance to
-    // the outer boundary (SphereMeshDistance); the distance to the outer boundary point found
-    // through the mesh is an upper bound, exact to second order in that point's offset from
-    // the true nearest point.
-    const Eigen::Vector3d nearest = onto_exact_surface(to_outer.closest(p).closest_point);
-    return std::max(std::abs(signed_distance), (nearest - p).norm());
-  });
-  const OneSided backward = measure_one_side(outer, sampling.samples, false, [&](const Eigen::Vector3d& p) {
-    return to_input.closest(onto_exact_surface(p)).distance;
+  const MeasuredUnion surface(to_union, sampling.boundary_resolution);
+  check_sampled_surface(surface.boundary().mesh, "the sphere-mesh (all radii 0?)", sampling);
+  const TriangleMeshDistance to_input(input);
+  const OneSided forward = measure_one_side(input, sampling.samples, true,
+                                            [&](const Eigen::Vector3d& p) { return surface.distance_from(p); });
+  const OneSided backward = measure_one_side(surface.outer(), sampling.samples, false, [&](const Eigen::Vector3d& p) {
+    return to_input.closest(surface.onto_exact_surface(p)).distance;
   });
   ApproximationError error = combine(input, forward, backward);
-  if (has_voids) {
-    error.enclosed_void_area_fraction = surface_area(voids) / surface_area(boundary.mesh);
-    const Eigen::VectorXd void_distances = distances_at(voids.vertices, [&](const Eigen::Vector3d& p) {
+  if (surface.voids().triangles.rows() > 0) {
+    error.enclosed_void_area_fraction = surface_area(surface.voids()) / surface_area(surface.boundary().mesh);
+    const Eigen::VectorXd void_distances = distances_at(surface.voids().vertices, [&](const Eigen::Vector3d& p) {
       return to_input.closest(p).distance;
     });
     error.max_enclosed_void_to_input = void_distances.maxCoeff();
