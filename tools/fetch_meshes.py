@@ -33,6 +33,26 @@ MESHES = {
     "eight.off": "58fa129fbd64d519034b12c73ecb463ae55832710aa34fddd0504debd044f71d",
     "elephant-with-holes.off": "0262a20c433534623af10f2b8b3aeb9067792486195cac47738bc6abea0cb8d0",
     "armadillo.off": "6f7f3ca1abc506569466b72f2f59d49493a284e7376d7a7e23c08115ec8cec4e",
+    # Beyond the table (tools/check_last_fit.py): scans, CAD parts, characters.
+    "couplingdown.off": "01fc9017b44a803b1130f8f5d51f0c7d8bbfa27b908f5166c498fe21e57f2284",
+    "bull.off": "5c7b9631f8c278c12b30c0eea0b72da871504674516daf7d7eaaf5fa4154224a",
+    "dino.off": "acca16a64f425dd705375ada71ed4cf046beb2a1a06629a3c2325bb0530475db",
+    "femur.off": "75d208fabf7a7b134cfcf2171bad68c331e3bff55309ffe38a01a7b31352fbc6",
+    "homer.off": "99396cceb6f97e9681545d5c718d4ed87da3ceb78d22afb0218d570e9f0a0873",
+    "knot1.off": "13d9d2f3459189630680dad6a3b5528d5cc794967b791580a0e1f6642903d030",
+    "lion.off": "5749c7a8d89a7fbda350e842c6b5f233595ea6e6201604087219325af9c82070",
+    "mushroom.off": "03768b314714676d9305361c7c124be3b2c991c59fe8c752a49047115b4dfa00",
+    "ChineseDragon-10kv.off": "f633bdfaac7a0f99e0fab668c34862f0c26f341cfdb4665bab282d79b788db02",
+    "bones.off": "004bd26f0029910eb2e2fd38b7ca11ea05dd4182e247c0fb778533b860dd7ab2",
+    "head.off": "75aecfdbf9c0386dd839f5bf0322fb5a889ed7efd31d040f125e383041b4b919",
+    "blobby.off": "ab217f67fefdf8a8e01563d09135f05ab02330064a3c0180570546887d01b7f1",
+    "pig.off": "7a164eee3a5c3630687974862cb587082e25fca1e8cc99d43bd3626bb5f87ff2",
+    "triceratops.off": "0fb444933884486a09eb4329a832f15ab792590f2a5bb75385d157e654ddbf5c",
+    "rotor.off": "8db85ca5041eef6d952e48f0553a25fddb42f237b80a37b7aff096b8df3aca32",
+    "spool.off": "84ec2367becf6994f96055fa88aaf3a00df1fdd84bd0fa615bdc043c9944b7b1",
+    "man.off": "9f04482c1028de539f02319c476d6c95141e9fbc389e9d469041ab63096de5d4",
+    "mannequin-devil.off": "9424b7132b58766984051fb7757543e88972f91fe7e9565d4e5b715b204f74a5",
+    "bear.off": "058f6ce62635e5f86958adea9706a8dca3ebe4fae76a0d32b8318d107d40bda6",
 }
 # A real scan that no Debian package carries: the Stanford dragon's "res2" (Stanford 3D Scanning
 # Repository), copied in from a local file with --dragon, checked and decompressed.

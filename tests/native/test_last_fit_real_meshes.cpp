@@ -37,10 +37,14 @@ TEST_P(LastFitOnRealMesh, DefaultNeverWorseThanTheDecimationsSpheres) {
   EXPECT_LE(after.mean_approximation_to_input, before.mean_approximation_to_input);
 }
 
-// Beside three models of the table, sphere counts it does not use, where the level differs.
+// Beside three models of the table, sphere counts it does not use, where the level differs; the
+// table's hand and a CAD part from beyond it, where the fit once ended worse than the decimation
+// (a protrusion the peak rounds' coarser grid took for an enclosed void; an input face inside a
+// void of the union, which only the measure's distance sees).
 INSTANTIATE_TEST_SUITE_P(SmallMeshes, LastFitOnRealMesh,
                          ::testing::Values(Case{"eight.off", 50}, Case{"eight.off", 20}, Case{"elk.off", 30},
-                                           Case{"cow.off", 50}, Case{"elephant.off", 25}),
+                                           Case{"cow.off", 50}, Case{"elephant.off", 25}, Case{"hand.off", 70},
+                                           Case{"couplingdown.off", 50}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            std::string name = info.param.file;
                            name = name.substr(0, name.find('.'));

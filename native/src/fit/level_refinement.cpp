@@ -4,15 +4,18 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include "core/parallel_exceptions.h"
+#include "measure/measured_union.h"
 #include "measure/sphere_mesh_distance.h"
 #include "measure/surface_sampling.h"
 #include "measure/triangle_mesh_distance.h"
+#include "spheremesh/approximation_error.h"
 #include "spheremesh/boundary_mesh.h"
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
@@ -28,9 +31,6 @@ namespace {
 constexpr int kChunkSize = 1024;
 // About this many samples of the union's boundary per evaluation (the union → input term).
 constexpr double kSurfaceSampleBudget = 20000.0;
-// Grid cells along the union's longest side of the boundary mesh whose vertices are the peak
-// term's samples of the union: half the measure's default (spheremesh evaluate --resolution).
-constexpr int kPeakBoundaryResolution = 64;
 // Phases on the peak term, each on the boundary sampled anew (docs/design.md, "Peak
 // rounds", which has the figures): a round can raise the largest distance where its samples
 // did not look, and the next, on the boundary sampled around the moved spheres, can lower it
@@ -320,28 +320,31 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
   }
 }
 
-// Samples of the union's boundary seen from outside, for the peak term (the walls of enclosed
-// voids, which the measure fills, are left out):
-// - the vertices of the outer part of its boundary mesh on a grid of `resolution` cells (on the
-//   exact surface), each as the point Σ λ_k (c_k + r_k n) of its nearest primitive (λ at the
-//   nearest interpolated sphere, n from that sphere's centre), standing for a third of its
-//   triangles' area;
-// - the samples of `layout` (surface_samples: every piece, however thin for the grid) whose
-//   point, moved `offset` along its normal, is outside the union and reaches the flood fill's
-//   exterior.
-// The spheres then move each sample with the boundary, as they move the fixed layout's.
-std::vector<SurfaceSample> seen_boundary_samples(const SphereMesh& sphere_mesh, int resolution,
-                                                 const std::vector<SurfaceSample>& layout, double offset) {
-  const SphereMeshDistance to_union(sphere_mesh);
-  const BoundaryMesh boundary = boundary_mesh(to_union, resolution, true);
-  const TriangleMesh outer = boundary_part(boundary, false);
+// A sphere-mesh's surface as the measure sees it (MeasuredUnion at the measure's default
+// resolution), with the distance it was built from: which parts of the union are outer boundary
+// and which are enclosed voids depends on the grid, and the peak rounds and the judgement must
+// see the parts that `spheremesh evaluate` measures.
+struct MeasuredSurface {
+  explicit MeasuredSurface(const SphereMesh& sphere_mesh)
+      : to_union(sphere_mesh), surface(to_union, ErrorSampling{}.boundary_resolution) {}
+  const SphereMeshDistance to_union;
+  const MeasuredUnion surface;
+};
+
+// Samples of the measured surface for the peak term: the outer boundary mesh's vertices (on the
+// exact surface), each as the point Σ λ_k (c_k + r_k n) of its nearest primitive (λ at the
+// nearest interpolated sphere, n from that sphere's centre), standing for a third of its
+// triangles' area. The spheres then move each sample with the boundary.
+std::vector<SurfaceSample> seen_boundary_samples(const MeasuredSurface& measured) {
+  const SphereMesh& sphere_mesh = measured.to_union.sphere_mesh();
+  const TriangleMesh& outer = measured.surface.outer();
   const int count = static_cast<int>(outer.vertices.rows());
   const Eigen::VectorXd area = vertex_areas(outer);
   std::vector<SurfaceSample> samples(count);
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector3d p = outer.vertices.row(i).transpose();
-    const SphereMeshClosest closest = to_union.closest(p);
+    const SphereMeshClosest closest = measured.to_union.closest(p);
     const Eigen::Vector3d radial = p - closest.core_point;
     if (!(radial.norm() > 0.0)) continue;  // a sample of no area
     SurfaceSample& sample = samples[i];
@@ -350,17 +353,6 @@ std::vector<SurfaceSample> seen_boundary_samples(const SphereMesh& sphere_mesh, 
     sample.normal = radial.normalized();
     sample.area = area[i];
   }
-  std::vector<char> seen(layout.size(), 0);
-  ParallelExceptions errors;  // reaches_exterior refuses a boundary without its voids marked
-#pragma omp parallel for schedule(dynamic, 256)
-  for (int i = 0; i < static_cast<int>(layout.size()); ++i) {
-    if (!(layout[i].area > 0.0)) continue;
-    const Eigen::Vector3d x = sample_point(sphere_mesh.spheres, layout[i]) + offset * layout[i].normal;
-    errors.run([&] { seen[i] = reaches_exterior(boundary, to_union, x); });  // false inside the union
-  }
-  errors.rethrow();
-  for (std::size_t i = 0; i < layout.size(); ++i)
-    if (seen[i]) samples.push_back(layout[i]);
   return samples;
 }
 
@@ -633,9 +625,10 @@ InputPoints fit_points(const TriangleMesh& mesh, const Eigen::VectorXd& vertex_a
 }
 
 // The measure's three figures (spheremesh evaluate), as the fit judges a result: in the input's
-// units, the Hausdorff distance (the larger one-sided maximum) and the two area-weighted means.
-// The union's side is measured on samples of its boundary seen from outside (enclosed voids
-// filled, as the measure fills them).
+// units, the Hausdorff distance (the larger one-sided maximum) and the two area-weighted means,
+// with the measure's distances to the measure's surface (MeasuredUnion at the measure's default
+// resolution: which parts of the union are outer boundary and which enclosed voids depends on
+// the grid, and a coarser one once kept a fit whose protrusion the measure then saw).
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 struct Judgement {
@@ -657,16 +650,20 @@ template <class Distance>
 DistanceSummary summarise_distances(int count, const Distance& distance_and_area) {
   const int chunks = (count + kChunkSize - 1) / kChunkSize;
   std::vector<double> weighted(chunks, 0.0), weight(chunks, 0.0), largest(chunks, 0.0);
+  ParallelExceptions errors;  // MeasuredUnion::distance_from may throw
 #pragma omp parallel for schedule(dynamic)
   for (int chunk = 0; chunk < chunks; ++chunk) {
-    for (int i = chunk * kChunkSize; i < std::min(count, (chunk + 1) * kChunkSize); ++i) {
-      const auto [distance, area] = distance_and_area(i);
-      if (!(area > 0.0)) continue;
-      weighted[chunk] += area * distance;
-      weight[chunk] += area;
-      largest[chunk] = std::max(largest[chunk], distance);
-    }
+    errors.run([&] {
+      for (int i = chunk * kChunkSize; i < std::min(count, (chunk + 1) * kChunkSize); ++i) {
+        const auto [distance, area] = distance_and_area(i);
+        if (!(area > 0.0)) continue;
+        weighted[chunk] += area * distance;
+        weight[chunk] += area;
+        largest[chunk] = std::max(largest[chunk], distance);
+      }
+    });
   }
+  errors.rethrow();
   DistanceSummary summary;
   double total_weight = 0.0;
   for (int chunk = 0; chunk < chunks; ++chunk) {
@@ -705,7 +702,7 @@ class LastFit {
   struct PeakTerm {
     bool on = false;
     double threshold = 0.0;
-    std::vector<SurfaceSample> boundary;  // the union's boundary seen from outside (seen_boundary_samples)
+    std::vector<SurfaceSample> boundary;  // the measured surface's samples (seen_boundary_samples)
   };
 
   static void validate(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere, const SphereMesh& sphere_mesh,
@@ -718,8 +715,7 @@ class LastFit {
   void run_phase();
   void run_peak_rounds();
   double round_start_largest();
-  std::vector<SurfaceSample> seen_samples(const SphereMesh& spheres) const;
-  Judgement judge(const SphereMesh& spheres, const std::vector<SurfaceSample>& seen) const;
+  Judgement judge(const MeasuredSurface& measured) const;
   void keep_no_worse_than_decimation(const SphereMesh& after_first_phase);
 
   const TriangleMesh& mesh_;
@@ -736,9 +732,9 @@ class LastFit {
   SurfaceTerm term_;
   const TriangleMeshDistance to_input_;
   const std::vector<Eigen::Vector3d> input_normals_;
-  // seen_samples of the decimation's spheres, of the first phase's and of the kept ones: the
-  // peak rounds sample the boundary anew at each round's start, and the judgement reuses them.
-  std::vector<SurfaceSample> decimation_seen_, first_phase_seen_, kept_seen_;
+  // The judgements of the first phase's spheres and of the kept ones: each peak round measures
+  // the surface anew at its start and judges its spheres there, so that no surface is kept.
+  std::optional<Judgement> first_phase_judgement_, kept_judgement_;
 
   // The normal equations: the complex never changes, so neither does their pattern, and one
   // symbolic analysis (fill-reducing ordering) serves every factorisation.
@@ -797,7 +793,6 @@ void LastFit::validate(const TriangleMesh& mesh, const std::vector<int>& vertex_
 double LastFit::run() {
   evaluate(sphere_mesh_, nullptr, current_);
   if (options_.iterations == 0) return current_.value;
-  if (options_.no_worse_than_decimation) decimation_seen_ = seen_samples(sphere_mesh_);
   run_phase();
   const SphereMesh after_first_phase = sphere_mesh_;
   if (options_.peak_weight > 0.0) run_peak_rounds();
@@ -951,16 +946,19 @@ void LastFit::run_peak_rounds() {
   Evaluation best_evaluation;
   double best_largest = std::numeric_limits<double>::infinity();
   for (int round = 0;; ++round) {
-    // A phase moves the boundary: its samples are taken anew around the round's spheres.
-    peak_.boundary = seen_samples(sphere_mesh_);
-    if (round == 0) first_phase_seen_ = peak_.boundary;
+    // A phase moves the boundary: it is measured anew around the round's spheres.
+    const MeasuredSurface measured(sphere_mesh_);
+    peak_.boundary = seen_boundary_samples(measured);
+    const std::optional<Judgement> judgement =
+        options_.no_worse_than_decimation ? std::optional<Judgement>(judge(measured)) : std::nullopt;
+    if (round == 0) first_phase_judgement_ = judgement;
     const double largest = round_start_largest();
     if (!(largest < best_largest)) {
       sphere_mesh_ = std::move(best);
       current_ = std::move(best_evaluation);
       return;
     }
-    kept_seen_ = peak_.boundary;
+    kept_judgement_ = judgement;
     best = sphere_mesh_;
     best_largest = largest;
     peak_.threshold = options_.peak_threshold * largest;
@@ -972,28 +970,23 @@ void LastFit::run_peak_rounds() {
   }
 }
 
-// Samples of the union's boundary seen from outside (seen_boundary_samples on the boundary mesh
-// of kPeakBoundaryResolution cells and the layout of the union → input term).
-std::vector<SurfaceSample> LastFit::seen_samples(const SphereMesh& spheres) const {
-  return seen_boundary_samples(spheres, kPeakBoundaryResolution,
-                               surface_samples(spheres, complex_edges_, term_.resolution), 1e-3 * diagonal_);
-}
-
 // The three figures at `spheres`: input → union at every vertex of the input (and, where the
 // fit's points are the vertices, the triangles' points that could exceed their maximum), union
-// → input at the seen samples not covered by another primitive.
-Judgement LastFit::judge(const SphereMesh& spheres, const std::vector<SurfaceSample>& seen) const {
-  const SphereMeshDistance to_union(spheres);
-  const auto distance_at = [&](const auto& point) {
-    return std::abs(to_union.signed_distance(Eigen::Vector3d(point.transpose())));
-  };
+// → input at every vertex of the outer boundary mesh (on the exact surface), each standing for a
+// third of its triangles' area.
+Judgement LastFit::judge(const MeasuredSurface& measured) const {
+  const MeasuredUnion& surface = measured.surface;
+  // A union without volume (radius-0 spheres) has no boundary to measure, and the measure refuses
+  // it: its figures count as unbounded, so that any fit with volume may replace it.
+  if (surface.outer().triangles.rows() == 0) return Judgement{kUnbounded, kUnbounded, kUnbounded};
+  const auto distance_at = [&](const auto& point) { return surface.distance_from(Eigen::Vector3d(point.transpose())); };
   const int vertex_count = static_cast<int>(mesh_.vertices.rows());
   Eigen::VectorXd vertex_distance(vertex_count);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (int i = 0; i < vertex_count; ++i) vertex_distance[i] = distance_at(mesh_.vertices.row(i));
   const Eigen::VectorXd& vertex_area = regions_.vertex_area;
-  const DistanceSummary input =
-      summarise_distances(vertex_count, [&](int i) { return std::pair{vertex_distance[i], vertex_area[i]}; });
+  const DistanceSummary input = summarise_distances(vertex_count, [&](int i) {
+    vertex_distance[i] = distance_at(mesh_.vertices.row(i));
+    return std::pair{vertex_distance[i], vertex_area[i]};
+  });
   // Sampled fits: their points too (the vertices alone can miss a maximum inside a large
   // triangle); else the triangles' points where the corners' distances plus the way to them
   // allow more than the vertices' maximum.
@@ -1005,30 +998,25 @@ Judgement LastFit::judge(const SphereMesh& spheres, const std::vector<SurfaceSam
     for (int k = 0; k < 3; ++k) bound = std::min(bound, vertex_distance[mesh_.triangles(t, k)] + inside_.corner_distance(i, k));
     return std::pair{bound > input.largest ? distance_at(inside_.points.row(i)) : 0.0, 1.0};
   });
-  const DistanceSummary boundary = summarise_distances(static_cast<int>(seen.size()), [&](int i) {
-    const Eigen::Vector3d x = sample_point(spheres.spheres, seen[i]);
-    if (!(seen[i].area > 0.0) || to_union.signed_distance(x, -term_.tolerance) < -term_.tolerance)
-      return std::pair{0.0, 0.0};  // covered
-    return std::pair{to_input_.closest(x).distance, seen[i].area};
+  const TriangleMesh& outer = surface.outer();
+  const Eigen::VectorXd outer_area = vertex_areas(outer);
+  const DistanceSummary boundary = summarise_distances(static_cast<int>(outer.vertices.rows()), [&](int i) {
+    return std::pair{to_input_.closest(outer.vertices.row(i).transpose()).distance, outer_area[i]};
   });
-  // A union without volume (radius-0 spheres) has no boundary to sample, and the measure refuses
-  // it: its union side, hence H, counts as unbounded, so that any fit with volume may replace it.
-  if (seen.empty()) return Judgement{kUnbounded, input.mean, kUnbounded};
   return Judgement{std::max({input.largest, fit.largest, inside.largest, boundary.largest}), input.mean, boundary.mean};
 }
 
 // Checks the fit's result once on everything, as the measure does, against the decimation's
 // spheres: kept if no worse on any of the three figures, else the first phase's result if that
-// is no worse, else the decimation's spheres. Each candidate's union side is judged on the
-// boundary seen around its own spheres, as the measure sees it.
+// is no worse, else the decimation's spheres.
 void LastFit::keep_no_worse_than_decimation(const SphereMesh& after_first_phase) {
   SphereMesh decimation = sphere_mesh_;
   decimation.spheres = original_;
-  const Judgement reference = judge(decimation, decimation_seen_);
-  if (options_.peak_weight == 0.0) kept_seen_ = seen_samples(sphere_mesh_);
-  if (judge(sphere_mesh_, kept_seen_).no_worse_than(reference)) return;
+  const Judgement reference = judge(MeasuredSurface(decimation));
+  if (!kept_judgement_) kept_judgement_ = judge(MeasuredSurface(sphere_mesh_));  // no peak rounds
+  if (kept_judgement_->no_worse_than(reference)) return;
   peak_.on = false;
-  if (options_.peak_weight > 0.0 && judge(after_first_phase, first_phase_seen_).no_worse_than(reference))
+  if (options_.peak_weight > 0.0 && first_phase_judgement_->no_worse_than(reference))
     sphere_mesh_ = after_first_phase;
   else
     sphere_mesh_ = std::move(decimation);
