@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <optional>
+#include <memory>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -327,6 +327,8 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
 struct MeasuredSurface {
   explicit MeasuredSurface(const SphereMesh& sphere_mesh)
       : to_union(sphere_mesh), surface(to_union, ErrorSampling{}.boundary_resolution) {}
+  MeasuredSurface(const MeasuredSurface&) = delete;  // `surface` refers to `to_union`
+  MeasuredSurface& operator=(const MeasuredSurface&) = delete;
   const SphereMeshDistance to_union;
   const MeasuredUnion surface;
 };
@@ -732,9 +734,10 @@ class LastFit {
   SurfaceTerm term_;
   const TriangleMeshDistance to_input_;
   const std::vector<Eigen::Vector3d> input_normals_;
-  // The judgements of the first phase's spheres and of the kept ones: each peak round measures
-  // the surface anew at its start and judges its spheres there, so that no surface is kept.
-  std::optional<Judgement> first_phase_judgement_, kept_judgement_;
+  // The measured surface of the kept round's spheres (each peak round measures the surface anew
+  // at its start), for the judgement; and whether that round is the first phase's result.
+  std::unique_ptr<const MeasuredSurface> kept_surface_;
+  bool kept_first_phase_ = false;
 
   // The normal equations: the complex never changes, so neither does their pattern, and one
   // symbolic analysis (fill-reducing ordering) serves every factorisation.
@@ -947,18 +950,16 @@ void LastFit::run_peak_rounds() {
   double best_largest = std::numeric_limits<double>::infinity();
   for (int round = 0;; ++round) {
     // A phase moves the boundary: it is measured anew around the round's spheres.
-    const MeasuredSurface measured(sphere_mesh_);
-    peak_.boundary = seen_boundary_samples(measured);
-    const std::optional<Judgement> judgement =
-        options_.no_worse_than_decimation ? std::optional<Judgement>(judge(measured)) : std::nullopt;
-    if (round == 0) first_phase_judgement_ = judgement;
+    auto measured = std::make_unique<const MeasuredSurface>(sphere_mesh_);
+    peak_.boundary = seen_boundary_samples(*measured);
     const double largest = round_start_largest();
     if (!(largest < best_largest)) {
       sphere_mesh_ = std::move(best);
       current_ = std::move(best_evaluation);
       return;
     }
-    kept_judgement_ = judgement;
+    kept_surface_ = std::move(measured);
+    kept_first_phase_ = round == 0;
     best = sphere_mesh_;
     best_largest = largest;
     peak_.threshold = options_.peak_threshold * largest;
@@ -1008,15 +1009,18 @@ Judgement LastFit::judge(const MeasuredSurface& measured) const {
 
 // Checks the fit's result once on everything, as the measure does, against the decimation's
 // spheres: kept if no worse on any of the three figures, else the first phase's result if that
-// is no worse, else the decimation's spheres.
+// is no worse, else the decimation's spheres. One measured surface at a time.
 void LastFit::keep_no_worse_than_decimation(const SphereMesh& after_first_phase) {
   SphereMesh decimation = sphere_mesh_;
   decimation.spheres = original_;
+  if (!kept_surface_) kept_surface_ = std::make_unique<const MeasuredSurface>(sphere_mesh_);  // no peak rounds
+  const Judgement result = judge(*kept_surface_);
+  kept_surface_.reset();
   const Judgement reference = judge(MeasuredSurface(decimation));
-  if (!kept_judgement_) kept_judgement_ = judge(MeasuredSurface(sphere_mesh_));  // no peak rounds
-  if (kept_judgement_->no_worse_than(reference)) return;
+  if (result.no_worse_than(reference)) return;
   peak_.on = false;
-  if (options_.peak_weight > 0.0 && first_phase_judgement_->no_worse_than(reference))
+  if (options_.peak_weight > 0.0 && !kept_first_phase_ &&
+      judge(MeasuredSurface(after_first_phase)).no_worse_than(reference))
     sphere_mesh_ = after_first_phase;
   else
     sphere_mesh_ = std::move(decimation);
