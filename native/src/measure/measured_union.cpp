@@ -7,10 +7,8 @@ namespace spheremesh {
 MeasuredUnion::MeasuredUnion(const SphereMeshDistance& to_union, int resolution)
     : to_union_(to_union),
       boundary_(boundary_mesh(to_union, resolution, /*mark_enclosed_voids=*/true)),
-      outer_(boundary_part(boundary_, false)),
-      voids_(boundary_part(boundary_, true)),
-      to_voids_(voids_.triangles.rows() > 0 ? std::optional<TriangleMeshDistance>(voids_) : std::nullopt),
-      to_outer_(outer_) {}
+      to_outer_(boundary_part(boundary_, false)),
+      to_voids_(boundary_part(boundary_, true)) {}
 
 Eigen::Vector3d MeasuredUnion::onto_exact_surface(const Eigen::Vector3d& point) const {
   const double on_surface = 1e-9 * boundary_.cell_size;
@@ -22,7 +20,7 @@ double MeasuredUnion::distance_from(const Eigen::Vector3d& point) const {
   const double signed_distance = to_union_.signed_distance(point);
   // Outside the union, unless in a void (a void's wall is nearer than the outer boundary): exact.
   if (signed_distance >= 0.0 &&
-      (!to_voids_ || to_voids_->closest(point, to_outer_.closest(point).distance).triangle < 0))
+      (voids().triangles.rows() == 0 || to_voids_.closest(point, to_outer_.closest(point).distance).triangle < 0))
     return signed_distance;
   if (signed_distance > 0.0) {
     // Walls of no thickness (slabs of radius-0 spheres) are outer boundary that the boundary

@@ -3,8 +3,6 @@
 // the union with its enclosed voids filled, from the boundary mesh at one grid resolution. The
 // measure and the last fit's judgement (fit/level_refinement.cpp) both use it, so that a fit is
 // kept or refused by the same distances that `spheremesh evaluate` reports.
-#include <optional>
-
 #include <Eigen/Core>
 
 #include "measure/sphere_mesh_distance.h"
@@ -29,15 +27,13 @@ class MeasuredUnion {
   Eigen::Vector3d onto_exact_surface(const Eigen::Vector3d& point) const;
 
   const BoundaryMesh& boundary() const { return boundary_; }
-  const TriangleMesh& outer() const { return outer_; }  // what is measured
-  const TriangleMesh& voids() const { return voids_; }  // the walls of the enclosed voids
+  const TriangleMesh& outer() const { return to_outer_.mesh(); }  // what is measured
+  const TriangleMesh& voids() const { return to_voids_.mesh(); }  // the walls of the enclosed voids
 
  private:
   const SphereMeshDistance& to_union_;
   const BoundaryMesh boundary_;
-  const TriangleMesh outer_, voids_;
-  const std::optional<TriangleMeshDistance> to_voids_;  // only with voids
-  const TriangleMeshDistance to_outer_;
+  const TriangleMeshDistance to_outer_, to_voids_;  // over the two parts of the boundary mesh
 };
 
 }  // namespace spheremesh
