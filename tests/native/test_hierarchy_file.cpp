@@ -106,4 +106,8 @@ TEST(HierarchyFile, RefusesOptionsOutsideTheirRanges) {
   CollapseHierarchy enrichment = h;
   enrichment.options.enrichment = 0.75;
   EXPECT_EQ(refusal(enrichment), "enrichment must be in [0, 0.5], got 0.75");
+  // Found by the hierarchy_bytes fuzzer: an importance of 2.7e303 refitted to infinite spheres.
+  CollapseHierarchy importance = h;
+  importance.importance[0] = 2.7e303;
+  EXPECT_EQ(refusal(importance), "importance must be in [1, 1000000000000], got 2.7e+303");
 }

@@ -17,6 +17,11 @@ struct OptionRange {
 constexpr OptionRange kSigmaRange{"sigma", 0.0, 1000.0};
 constexpr OptionRange kEnrichmentRange{"enrichment", 0.0, 0.5};
 constexpr OptionRange kPointPullRange{"point_pull", 0.0, 1000.0};
+// The curvature importance K_sigma per vertex (vertex_quadrics.h) is held to this: on a sliver's
+// corner the discrete curvature is unbounded, and weights near 1e303 overflow the quadrics'
+// sums (a stored hierarchy holding one refitted to infinite spheres). Far above what smooth
+// parts give (sigma 1000 on a feature 1e-4 diagonals wide: 1e11).
+constexpr OptionRange kImportanceRange{"importance", 1.0, 1e12};
 // The last fit (level_refinement.h): time is linear in iterations.
 constexpr OptionRange kRefineIterationsRange{"refine iterations", 0, 100};
 constexpr OptionRange kPeakWeightRange{"peak_weight", 0.0, 1e6};

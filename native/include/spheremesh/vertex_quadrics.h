@@ -17,7 +17,8 @@ namespace spheremesh {
 /// `adjacency` tells), in units of 1/length^2. #V entries.
 Eigen::VectorXd curvature_energy(const TriangleMesh& mesh, const MeshAdjacency& adjacency);
 
-/// K_sigma = 1 + sigma * bbd^2 * (kappa1^2 + kappa2^2) per vertex (paper §3.2); all 1 for sigma 0.
+/// K_sigma = 1 + sigma * bbd^2 * (kappa1^2 + kappa2^2) per vertex (paper §3.2), at most
+/// kImportanceRange's top (option_limits.h); all 1 for sigma 0.
 Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                                   double sigma);
 

@@ -130,6 +130,7 @@ CollapseHierarchy deserialize_hierarchy(const std::string& bytes, std::vector<in
   check_option(kSigmaRange, h.options.sigma);
   check_option(kEnrichmentRange, h.options.enrichment);
   check_option(kPointPullRange, h.options.point_pull);
+  for (const double k : importance) check_option(kImportanceRange, k);
   h.mesh.vertices = Eigen::Map<const Vertices>(vertices.data(), n, 3);
   if ((h.mesh.vertices.rowwise() - h.normalization.centre.transpose()).cwiseAbs().maxCoeff() >
       kFrameReach * h.normalization.scale) {

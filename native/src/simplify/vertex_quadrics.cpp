@@ -10,6 +10,7 @@
 #include "simd/cpu_features.h"
 #include "simd/leaf_kernels.h"
 #include "spheremesh/mesh_adjacency.h"
+#include "spheremesh/option_limits.h"
 
 namespace spheremesh {
 namespace {
@@ -63,7 +64,9 @@ Eigen::VectorXd importance_kernel(const TriangleMesh& mesh, const MeshAdjacency&
   const Eigen::Index n = mesh.vertices.rows();
   if (sigma == 0.0) return Eigen::VectorXd::Ones(n);
   const double bbd = bounding_box_diagonal(mesh.vertices);
-  return (Eigen::VectorXd::Ones(n) + sigma * bbd * bbd * curvature_energy(mesh, adjacency)).eval();
+  return (Eigen::VectorXd::Ones(n) + sigma * bbd * bbd * curvature_energy(mesh, adjacency))
+      .cwiseMin(kImportanceRange.high)
+      .eval();
 }
 
 const double* width_direction_table() { return width_directions()[0].data(); }
