@@ -107,11 +107,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (input.refine) {
     // One step, no peak rounds: the fit's every stage at a cost a fuzzer can repeat. The
     // judgement's two boundary meshes cost a hundred times more under the sanitizers, so only
-    // the inputs that ask for it pay for it.
+    // the inputs that ask for it pay for it, and on a coarser grid than the measure's (at 128
+    // cells one input took over 30 s).
     LevelRefinementOptions refinement;
     refinement.iterations = 1;
     refinement.peak_weight = 0.0;
     refinement.no_worse_than_decimation = input.judge;
+    refinement.surface_resolution = 32;
     const double objective = refine_level_spheres(hierarchy.mesh, level.vertex_sphere, level.sphere_mesh, refinement);
     FUZZ_REQUIRE(std::isfinite(objective));
     check_level(level, sphere_count, vertex_count);

@@ -67,6 +67,13 @@ TEST(OptionLimits, LastFitMeasureAndSkinningRefuseOptionsOutOfRange) {
                                    approximation.level.sphere_mesh, refinement);
             }),
             "peak_weight must be in [0, 1000000], got inf");
+  refinement = {};
+  refinement.surface_resolution = 1024;
+  EXPECT_EQ(input_error_message([&] {
+              refine_level_spheres(approximation.prepared.mesh, approximation.level.vertex_sphere,
+                                   approximation.level.sphere_mesh, refinement);
+            }),
+            "boundary resolution must be in [2, 512], got 1024");
 
   ErrorSampling sampling;
   sampling.boundary_resolution = 2048;  // once 9.3 GB

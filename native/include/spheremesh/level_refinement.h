@@ -6,6 +6,7 @@
 // unaffected.
 #include <vector>
 
+#include "spheremesh/approximation_error.h"
 #include "spheremesh/sphere_mesh.h"
 #include "spheremesh/triangle_mesh.h"
 
@@ -43,11 +44,16 @@ struct LevelRefinementOptions {
   // Hausdorff distance) at little cost to the means (docs/design.md, "Peak rounds"). 0 = none.
   double peak_weight = 1000.0;
   double peak_threshold = 0.7;  // in (0, 1]
-  // Judge the result once on every input vertex and the union's seen boundary, as the measure
+  // Judge the result once on every input vertex and the union's outer boundary, as the measure
   // judges it (H, M12, M21), against the decimation's spheres: it is kept only if no worse on
   // any of the three, else the first phase's result if that is, else the decimation's spheres.
   // false: the objective's result, whatever the measure says (for testing the terms alone).
   bool no_worse_than_decimation = true;
+  // Grid cells along the union's longest side of the surface that the peak rounds sample and the
+  // judgement measures: the measure's default (ErrorSampling::boundary_resolution, `spheremesh
+  // evaluate --resolution`), so that a result is judged as the measure judges it; which gaps of
+  // the union are open depends on the grid. Lower is cheaper and may judge otherwise. In [2, 512].
+  int surface_resolution = ErrorSampling{}.boundary_resolution;
 };
 
 /// Objective, in the input's units:

@@ -320,13 +320,13 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
   }
 }
 
-// A sphere-mesh's surface as the measure sees it (MeasuredUnion at the measure's default
-// resolution), with the distance it was built from: which parts of the union are outer boundary
+// A sphere-mesh's surface as the measure sees it (MeasuredUnion, by default at the measure's
+// resolution: LevelRefinementOptions::surface_resolution), with the distance it was built from: which parts of the union are outer boundary
 // and which are enclosed voids depends on the grid, and the peak rounds and the judgement must
 // see the parts that `spheremesh evaluate` measures.
 struct MeasuredSurface {
-  explicit MeasuredSurface(const SphereMesh& sphere_mesh)
-      : to_union(sphere_mesh), surface(to_union, ErrorSampling{}.boundary_resolution) {}
+  MeasuredSurface(const SphereMesh& sphere_mesh, int resolution)
+      : to_union(sphere_mesh), surface(to_union, resolution) {}
   MeasuredSurface(const MeasuredSurface&) = delete;  // `surface` refers to `to_union`
   MeasuredSurface& operator=(const MeasuredSurface&) = delete;
   const SphereMeshDistance to_union;
@@ -782,6 +782,7 @@ void LastFit::validate(const TriangleMesh& mesh, const std::vector<int>& vertex_
     if (s < 0 || s >= sphere_count) throw InputError("refine_level_spheres: vertex_sphere out of range");
   check_option(kRefineIterationsRange, options.iterations);
   check_option(kPeakWeightRange, options.peak_weight);
+  check_option(kBoundaryResolutionRange, options.surface_resolution);
   const auto non_negative = [](double x) { return x >= 0.0 && std::isfinite(x); };
   if (!non_negative(options.proximity) || !non_negative(options.surface_weight) ||
       !(options.surface_scale > 0.0 && std::isfinite(options.surface_scale)) ||
@@ -950,7 +951,7 @@ void LastFit::run_peak_rounds() {
   double best_largest = std::numeric_limits<double>::infinity();
   for (int round = 0;; ++round) {
     // A phase moves the boundary: it is measured anew around the round's spheres.
-    auto measured = std::make_unique<const MeasuredSurface>(sphere_mesh_);
+    auto measured = std::make_unique<const MeasuredSurface>(sphere_mesh_, options_.surface_resolution);
     peak_.boundary = seen_boundary_samples(*measured);
     const double largest = round_start_largest();
     if (!(largest < best_largest)) {
@@ -1013,14 +1014,14 @@ Judgement LastFit::judge(const MeasuredSurface& measured) const {
 void LastFit::keep_no_worse_than_decimation(const SphereMesh& after_first_phase) {
   SphereMesh decimation = sphere_mesh_;
   decimation.spheres = original_;
-  if (!kept_surface_) kept_surface_ = std::make_unique<const MeasuredSurface>(sphere_mesh_);  // no peak rounds
+  if (!kept_surface_) kept_surface_ = std::make_unique<const MeasuredSurface>(sphere_mesh_, options_.surface_resolution);  // no peak rounds
   const Judgement result = judge(*kept_surface_);
   kept_surface_.reset();
-  const Judgement reference = judge(MeasuredSurface(decimation));
+  const Judgement reference = judge(MeasuredSurface(decimation, options_.surface_resolution));
   if (result.no_worse_than(reference)) return;
   peak_.on = false;
   if (options_.peak_weight > 0.0 && !kept_first_phase_ &&
-      judge(MeasuredSurface(after_first_phase)).no_worse_than(reference))
+      judge(MeasuredSurface(after_first_phase, options_.surface_resolution)).no_worse_than(reference))
     sphere_mesh_ = after_first_phase;
   else
     sphere_mesh_ = std::move(decimation);
