@@ -15,8 +15,6 @@
 #include "measure/sphere_mesh_distance.h"
 #include "measure/surface_sampling.h"
 #include "measure/triangle_mesh_distance.h"
-#include "spheremesh/approximation_error.h"
-#include "spheremesh/boundary_mesh.h"
 #include "spheremesh/directional_width.h"
 #include "spheremesh/errors.h"
 #include "spheremesh/option_limits.h"
@@ -320,10 +318,10 @@ void surface_residuals(const SphereMesh& sphere_mesh, const TriangleMeshDistance
   }
 }
 
-// A sphere-mesh's surface as the measure sees it (MeasuredUnion, by default at the measure's
-// resolution: LevelRefinementOptions::surface_resolution), with the distance it was built from: which parts of the union are outer boundary
-// and which are enclosed voids depends on the grid, and the peak rounds and the judgement must
-// see the parts that `spheremesh evaluate` measures.
+// A sphere-mesh's surface as the measure sees it (MeasuredUnion at
+// LevelRefinementOptions::surface_resolution, by default the measure's), with the distance it was
+// built from: which parts of the union are outer boundary and which are enclosed voids depends on
+// the grid, and the peak rounds and the judgement must see the parts `spheremesh evaluate` measures.
 struct MeasuredSurface {
   MeasuredSurface(const SphereMesh& sphere_mesh, int resolution)
       : to_union(sphere_mesh), surface(to_union, resolution) {}
@@ -628,9 +626,7 @@ InputPoints fit_points(const TriangleMesh& mesh, const Eigen::VectorXd& vertex_a
 
 // The measure's three figures (spheremesh evaluate), as the fit judges a result: in the input's
 // units, the Hausdorff distance (the larger one-sided maximum) and the two area-weighted means,
-// with the measure's distances to the measure's surface (MeasuredUnion at the measure's default
-// resolution: which parts of the union are outer boundary and which enclosed voids depends on
-// the grid, and a coarser one once kept a fit whose protrusion the measure then saw).
+// with the measure's distances to the measure's surface (MeasuredSurface).
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 struct Judgement {
@@ -724,7 +720,6 @@ class LastFit {
   SphereMesh& sphere_mesh_;  // the level's spheres, moved in place
   const LevelRefinementOptions& options_;
   const int sphere_count_;
-  const double diagonal_;
   const Spheres original_;  // the decimation's spheres
   const RegionMeasures regions_;
   const InputPoints fit_;
@@ -756,7 +751,6 @@ LastFit::LastFit(const TriangleMesh& mesh, const std::vector<int>& vertex_sphere
       sphere_mesh_(sphere_mesh),
       options_(options),
       sphere_count_(static_cast<int>(sphere_mesh.spheres.rows())),
-      diagonal_(bounding_box_diagonal(mesh.vertices)),
       original_(sphere_mesh.spheres),
       regions_(region_measures(mesh, vertex_sphere, sphere_mesh, options)),
       fit_(fit_points(mesh, regions_.vertex_area)),
@@ -1014,8 +1008,8 @@ Judgement LastFit::judge(const MeasuredSurface& measured) const {
 void LastFit::keep_no_worse_than_decimation(const SphereMesh& after_first_phase) {
   SphereMesh decimation = sphere_mesh_;
   decimation.spheres = original_;
-  if (!kept_surface_) kept_surface_ = std::make_unique<const MeasuredSurface>(sphere_mesh_, options_.surface_resolution);  // no peak rounds
-  const Judgement result = judge(*kept_surface_);
+  const Judgement result = kept_surface_ ? judge(*kept_surface_)  // else no peak rounds ran
+                                         : judge(MeasuredSurface(sphere_mesh_, options_.surface_resolution));
   kept_surface_.reset();
   const Judgement reference = judge(MeasuredSurface(decimation, options_.surface_resolution));
   if (result.no_worse_than(reference)) return;

@@ -87,14 +87,15 @@ void primitives_near_box(const AabbTree& tree, const BoxCorners& box_min, const 
   const auto within_reach = [&](const Eigen::Vector3d& other_lo, const Eigen::Vector3d& other_hi) {
     return (other_lo - hi).cwiseMax(lo - other_hi).cwiseMax(0.0).squaredNorm() <= reach * reach;
   };
-  std::vector<int> stack = {0};
-  while (!stack.empty()) {
-    const int node = stack.back();
-    stack.pop_back();
+  int stack[128];  // as closest_primitive's: the median splits keep the depth near log2 #P
+  int size = 0;
+  stack[size++] = 0;
+  while (size > 0) {
+    const int node = stack[--size];
     if (!within_reach(tree.node_min[node], tree.node_max[node])) continue;
     if (tree.node_count[node] == 0) {
-      stack.push_back(tree.node_first[node] + 1);
-      stack.push_back(tree.node_first[node]);
+      stack[size++] = tree.node_first[node] + 1;
+      stack[size++] = tree.node_first[node];
       continue;
     }
     for (int k = tree.node_first[node]; k < tree.node_first[node] + tree.node_count[node]; ++k) {

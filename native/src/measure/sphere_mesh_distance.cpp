@@ -75,15 +75,18 @@ SlabCore slab_core(const Eigen::Vector3d& point, const Slab& slab) {
 }
 
 // Only the signed distance (no closest point): what the tree's search compares, the same bits
-// as the full forms' signed_distance.
-double round_cone_signed_distance(const Eigen::Vector3d& point, const RoundCone& cone) {
-  const Core core = round_cone_core(point, cone);
+// as the full forms' signed_distance (from_core's length - radius).
+double core_signed_distance(const Eigen::Vector3d& point, const Core& core) {
   return (point - core.centre).norm() - core.radius;
+}
+
+double round_cone_signed_distance(const Eigen::Vector3d& point, const RoundCone& cone) {
+  return core_signed_distance(point, round_cone_core(point, cone));
 }
 
 double slab_signed_distance(const Eigen::Vector3d& point, const Slab& slab) {
   const SlabCore where = slab_core(point, slab);
-  if (where.on_face) return (point - where.core.centre).norm() - where.core.radius;
+  if (where.on_face) return core_signed_distance(point, where.core);
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k)
     if (where.edge[k]) best = std::min(best, round_cone_signed_distance(point, slab.edge_cone[k]));
@@ -264,7 +267,7 @@ double SphereMeshDistance::primitive_signed_distance(int p, const Eigen::Vector3
   if (p >= slab_start_) return slab_signed_distance(point, slabs_[p - slab_start_]);
   if (p >= cone_start_) return round_cone_signed_distance(point, cones_[p - cone_start_]);
   const auto sphere = sphere_mesh_.spheres.row(primitives_[p].index);
-  return (point - sphere.head<3>().transpose()).norm() - sphere[3];
+  return core_signed_distance(point, {sphere.head<3>().transpose(), sphere[3]});
 }
 
 SphereMeshClosest SphereMeshDistance::closest(const Eigen::Vector3d& point) const { return closest(point, -1); }
